@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+project(riprap VERSION 0.1.0 LANGUAGES CXX)
+
+# riprap: CFD-DEM prediction of where dumped rock lands (see README.md).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(RIPRAP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RIPRAP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+
+# Warnings are errors on the project's own code only (STYLE.md section 4, after pbrt_warnings).
+add_library(riprap_warnings INTERFACE)
+target_compile_options(riprap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion -Werror)
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(app)
+if(RIPRAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RIPRAP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

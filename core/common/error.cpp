@@ -1,0 +1,22 @@
+#include "common/error.hpp"
+
+#include <cmath>
+
+#include "common/vec3.hpp"
+
+namespace riprap {
+
+double sphere_diameter(double volume) { return std::cbrt(6.0 * volume / kPi); }
+
+InputError::InputError(std::string pointer, std::string value, std::string allowed)
+    : std::runtime_error(pointer + ": " + value + " is not allowed; " + allowed),
+      pointer_(std::move(pointer)),
+      value_(std::move(value)),
+      allowed_(std::move(allowed)) {}
+
+NumericalError::NumericalError(const std::string& guard, const std::string& where,
+                               const std::string& detail)
+    : std::runtime_error("numerical guard '" + guard + "' stopped the run at " + where + ": " +
+                         detail) {}
+
+}  // namespace riprap

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One binary per area, each linking only the libraries it exercises (STYLE.md section 4).
+# riprap_add_test(NAME LABEL SOURCES... LIBS ...)
+function(riprap_add_test name label)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main riprap_warnings)
+  target_compile_definitions(${name} PRIVATE
+    RIPRAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RIPRAP_BINARY="$<TARGET_FILE:riprap>")
+  add_dependencies(${name} riprap)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(area IN ITEMS unit verification regression dem fluid images)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
