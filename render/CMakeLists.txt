@@ -1,0 +1,1 @@
+# off-screen figures (rendering issue) and the HTML report
