@@ -1,3 +1,4 @@
-# DEM: particle state, contact laws, neighbour search, integrator (the DEM issue fills this).
-add_library(riprap_dem STATIC particles.cpp)
+# DEM: particle state, Hertz-Mindlin contact law, neighbour search, sub-cycled integrator.
+add_library(riprap_dem STATIC particles.cpp contact_law.cpp neighbor.cpp dem_model.cpp forces.cpp
+                              classify.cpp advance.cpp)
 target_link_libraries(riprap_dem PUBLIC riprap_common PRIVATE riprap_warnings)

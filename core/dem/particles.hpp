@@ -14,15 +14,15 @@ namespace riprap::dem {
 using Quat = Eigen::Quaterniond;
 
 struct Particles {
-  std::vector<Vec3> x;        ///< centre position [m]
-  std::vector<Vec3> v;        ///< velocity [m/s]
-  std::vector<Vec3> omega;    ///< angular velocity [rad/s]
-  std::vector<Quat> q;        ///< orientation (body to world)
-  std::vector<double> radius; ///< [m]
-  std::vector<double> mass;   ///< [kg]
-  std::vector<double> inertia;///< moment of inertia of a solid sphere, 2/5 m r^2 [kg m^2]
-  std::vector<int> cls;       ///< size class index (gradation row)
-  std::vector<std::int64_t> id;  ///< stable stone id (0-based, release order independent)
+  std::vector<Vec3> x;               ///< centre position [m]
+  std::vector<Vec3> v;               ///< velocity [m/s]
+  std::vector<Vec3> omega;           ///< angular velocity [rad/s]
+  std::vector<Quat> q;               ///< orientation (body to world)
+  std::vector<double> radius;        ///< [m]
+  std::vector<double> mass;          ///< [kg]
+  std::vector<double> inertia;       ///< moment of inertia of a solid sphere, 2/5 m r^2 [kg m^2]
+  std::vector<int> cls;              ///< size class index (gradation row)
+  std::vector<std::int64_t> id;      ///< stable stone id (0-based, release order independent)
   std::vector<std::uint8_t> active;  ///< 0: not yet released or removed; skipped by every loop
 
   std::size_t size() const { return x.size(); }

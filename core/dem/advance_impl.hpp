@@ -1,0 +1,186 @@
+#pragma once
+// Template bodies of dem/advance.hpp (included from there only).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace riprap::dem::detail {
+
+[[noreturn]] void non_finite_error(const Particles& p, std::size_t i, const char* what);
+[[noreturn]] void substep_error(const Particles& p, std::size_t i, double n, double limit);
+
+/// Velocity half-kick with semi-implicit drag (see dem/advance.hpp).
+inline void half_kick(Particles& p, std::size_t i, const Vec3& fc, const Vec3& tc,
+                      const ParticleLoad& l, double hh) {
+  const double me = p.mass[i] + l.added_mass;
+  p.v[i] = (me * p.v[i] + hh * (fc + l.force + l.drag_coeff * l.fluid_velocity)) /
+           (me + hh * l.drag_coeff);
+  p.omega[i] += (hh / p.inertia[i]) * (tc + l.torque);
+}
+
+/// Drift of position and orientation (q' = 1/2 (0, w) q, renormalised: second order with the
+/// midpoint angular velocity of velocity Verlet).
+inline void drift(Particles& p, std::size_t i, double h) {
+  p.x[i] += h * p.v[i];
+  const Vec3& w = p.omega[i];
+  Quat& q = p.q[i];
+  const Quat dq(0.0, w.x(), w.y(), w.z());
+  q.coeffs() += (0.5 * h) * (dq * q).coeffs();
+  q.normalize();
+}
+
+template <class Loads>
+inline void eval_load(DemState& st, Particles& p, std::size_t i, double t, Loads& loads) {
+  const ParticleLoad l = loads(i, p.x[i], p.v[i], t);
+  if (!std::isfinite(l.force.squaredNorm() + l.fluid_velocity.squaredNorm() + l.drag_coeff +
+                     l.added_mass + l.torque.squaredNorm()) ||
+      l.drag_coeff < 0.0 || l.added_mass < 0.0)
+    non_finite_error(p, i, "load (non-finite, negative drag_coeff or added_mass)");
+  st.load[i] = l;
+}
+
+inline void check_finite(const Particles& p, std::size_t i) {
+  if (!std::isfinite(p.x[i].squaredNorm() + p.v[i].squaredNorm() + p.omega[i].squaredNorm()))
+    non_finite_error(p, i, "state (position, velocity or angular velocity)");
+}
+
+/// Contact-mode substeps over st.members; false if a stone left its slack (roll back).
+template <class Loads>
+bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, double dt_outer,
+                   const std::vector<Vec3>& x0, Loads& loads, AdvanceStats& s) {
+  if (st.members.empty()) return true;
+  double v_max = 0.0;
+  for (auto i : st.members) {
+    const ParticleLoad& l = st.load[i];
+    const Vec3 a = (l.force + st.force[i] + l.drag_coeff * (l.fluid_velocity - p.v[i])) /
+                   (p.mass[i] + l.added_mass);
+    v_max = std::max(v_max, p.v[i].norm() + a.norm() * dt_outer);
+  }
+  const double dtc = contact_step(m, st, p, 2.0 * v_max);
+  const double nd = std::ceil(dt_outer / dtc * (1.0 - 1e-12));
+  if (!(nd <= static_cast<double>(m.time.max_substeps)))
+    substep_error(p, st.members.front(), nd, static_cast<double>(m.time.max_substeps));
+  const auto n = static_cast<std::int64_t>(nd);
+  const double h = dt_outer / nd, hh = 0.5 * h;
+  st.pairs.skin = m.skin;
+  st.pairs.rebuild(p, st.members, m.r_max, st.grid);
+  ++s.rebuilds;
+  bool check_slack = false;
+  for (auto i : st.members) check_slack |= std::isfinite(st.slack[i]);
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double t = t0 + static_cast<double>(k + 1) * h;
+    for (auto i : st.members) {
+      half_kick(p, i, st.force[i], st.torque[i], st.load[i], hh);
+      drift(p, i, h);
+    }
+    if (check_slack)
+      for (auto i : st.members)
+        if ((p.x[i] - x0[i]).squaredNorm() > st.slack[i] * st.slack[i]) return false;
+    if (st.pairs.needs_rebuild(p, st.members)) {
+      st.pairs.rebuild(p, st.members, m.r_max, st.grid);
+      ++s.rebuilds;
+    }
+    contact_forces(m, st, p, h, t);
+    s.max_contacts = std::max(s.max_contacts, st.contacts);
+    for (auto i : st.members) {
+      eval_load(st, p, i, t, loads);
+      half_kick(p, i, st.force[i], st.torque[i], st.load[i], hh);
+      check_finite(p, i);
+    }
+  }
+  s.contact_substeps += n;
+  s.particle_steps += n * static_cast<std::int64_t>(st.members.size());
+  s.dt_min = std::min(s.dt_min, h);
+  s.dt_max = std::max(s.dt_max, h);
+  return true;
+}
+
+/// Free flight of stone i on its own sub-steps; false if it left its reach (roll back).
+template <class Loads>
+bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, double t0,
+                 double dt_outer, double reach, Loads& loads, AdvanceStats& s) {
+  st.force[i].setZero();
+  st.torque[i].setZero();
+  st.touching[i] = 0;
+  st.wall_history[i].fill(ContactHistory{});
+  const ParticleLoad& l0 = st.load[i];
+  double nd = 1.0;
+  if (l0.drag_coeff > 0.0) {
+    const double tau = (p.mass[i] + l0.added_mass) / l0.drag_coeff;
+    nd = std::ceil(dt_outer / (m.time.drag_fraction * tau) * (1.0 - 1e-12));
+  }
+  if (!(nd <= static_cast<double>(m.time.max_substeps)))
+    substep_error(p, i, nd, static_cast<double>(m.time.max_substeps));
+  const auto n = static_cast<std::int64_t>(nd);
+  const double h = dt_outer / nd, hh = 0.5 * h;
+  const Vec3 x0 = p.x[i], zero = Vec3::Zero();
+  for (std::int64_t k = 0; k < n; ++k) {
+    half_kick(p, i, zero, zero, st.load[i], hh);
+    drift(p, i, h);
+    if ((p.x[i] - x0).squaredNorm() > reach * reach) return false;
+    eval_load(st, p, i, t0 + static_cast<double>(k + 1) * h, loads);
+    half_kick(p, i, zero, zero, st.load[i], hh);
+    check_finite(p, i);
+  }
+  s.free_substeps += n;
+  s.particle_steps += n;
+  s.dt_min = std::min(s.dt_min, h);
+  s.dt_max = std::max(s.dt_max, h);
+  return true;
+}
+
+/// Kinematic state saved for a roll-back.
+struct Snapshot {
+  std::vector<Vec3> x, v, omega;
+  std::vector<Quat> q;
+  DemState st;
+};
+
+double reach_of(const DemModel& m, const DemState& st, const Particles& p, std::size_t i,
+                double dt);
+
+}  // namespace riprap::dem::detail
+
+namespace riprap::dem {
+
+template <LoadFunction Loads>
+AdvanceStats advance(const DemModel& m, DemState& st, Particles& p, double dt_outer,
+                     Loads&& loads) {
+  if (!(dt_outer > 0.0) || !std::isfinite(dt_outer))
+    throw NumericalError("outer_step", "dem::advance", "dt_outer must be > 0 and finite");
+  st.resize(p);
+  const std::size_t n = p.size();
+  const double t0 = st.t;
+  AdvanceStats s;
+  s.dt_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.active[i]) detail::eval_load(st, p, i, t0, loads);
+  bool all_contact = !m.time.free_flight;
+  detail::Snapshot snap;
+  if (!all_contact) snap = {p.x, p.v, p.omega, p.q, st};
+  std::vector<double> reach(n, 0.0);
+  for (int attempt = 0;; ++attempt) {
+    if (!all_contact)
+      for (std::size_t i = 0; i < n; ++i)
+        if (p.active[i]) reach[i] = detail::reach_of(m, st, p, i, dt_outer);
+    detail::classify(m, st, p, reach, all_contact);
+    bool ok = detail::contact_phase(m, st, p, t0, dt_outer, all_contact ? p.x : snap.x, loads, s);
+    for (std::size_t i = 0; ok && i < n; ++i)
+      if (p.active[i] && !st.contact_mode[i])
+        ok = detail::free_flight(m, st, p, i, t0, dt_outer, reach[i], loads, s);
+    if (ok || all_contact) break;
+    p.x = snap.x, p.v = snap.v, p.omega = snap.omega, p.q = snap.q, st = snap.st;
+    all_contact = true;
+    ++s.fallbacks;
+  }
+  s.contact_mode = st.members.size();
+  for (std::size_t i = 0; i < n; ++i) s.free_mode += p.active[i] && !st.contact_mode[i];
+  if (st.members.empty()) st.contacts = 0;
+  s.contacts = st.contacts;
+  if (!std::isfinite(s.dt_min)) s.dt_min = s.dt_max = dt_outer;
+  st.t = t0 + dt_outer;
+  return s;
+}
+
+}  // namespace riprap::dem

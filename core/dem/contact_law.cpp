@@ -1,0 +1,91 @@
+#include "dem/contact_law.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace riprap::dem {
+
+namespace {
+
+void check_material(const ElasticMaterial& m, const std::string& where) {
+  if (!(m.youngs_modulus > 0.0))
+    throw InputError(where + "/youngs_modulus", std::to_string(m.youngs_modulus),
+                     "> 0 Pa (+inf for a rigid body)");
+  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5))
+    throw InputError(where + "/poisson_ratio", std::to_string(m.poisson_ratio), "(-1, 0.5]");
+}
+
+void check_rolling(const RollingLaw& r, const std::string& where) {
+  std::visit(
+      [&](const auto& law) {
+        using T = std::decay_t<decltype(law)>;
+        if constexpr (!std::is_same_v<T, RollingNone>) {
+          if (!(law.coefficient >= 0.0))
+            throw InputError(where + "/rolling/coefficient", std::to_string(law.coefficient),
+                             ">= 0");
+        }
+        if constexpr (std::is_same_v<T, RollingEpsd>) {
+          if (!(law.viscous_damping >= 0.0))
+            throw InputError(where + "/rolling/viscous_damping",
+                             std::to_string(law.viscous_damping), ">= 0");
+        }
+      },
+      r);
+}
+
+}  // namespace
+
+HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial& b,
+                                const ContactSpec& spec, const char* where) {
+  const std::string w(where);
+  check_material(a, w);
+  check_material(b, w);
+  if (!(spec.restitution > 0.0 && spec.restitution <= 1.0))
+    throw InputError(w + "/restitution", std::to_string(spec.restitution), "(0, 1]");
+  if (!(spec.friction >= 0.0))
+    throw InputError(w + "/friction", std::to_string(spec.friction), ">= 0");
+  // ORACLES 2.1: 1/Y* = sum (1-nu^2)/Y ; 1/G* = sum 2(2-nu)(1+nu)/Y (an infinite Y adds 0).
+  const auto inv_y = [](const ElasticMaterial& m) {
+    return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
+  };
+  const auto inv_g = [](const ElasticMaterial& m) {
+    return 2.0 * (2.0 - m.poisson_ratio) * (1.0 + m.poisson_ratio) / m.youngs_modulus;
+  };
+  HertzMindlin law;
+  law.youngs_eff = 1.0 / (inv_y(a) + inv_y(b));
+  law.shear_eff = 1.0 / (inv_g(a) + inv_g(b));
+  if (!std::isfinite(law.youngs_eff) || !std::isfinite(law.shear_eff))
+    throw InputError(w + "/youngs_modulus", "inf for both bodies", "at least one finite body");
+  const double le = std::log(spec.restitution);
+  law.beta = le / std::sqrt(le * le + kPi * kPi);
+  law.friction = spec.friction;
+  law.limit_force = spec.limit_force;
+  return law;
+}
+
+ContactModel make_contact_model(const ElasticMaterial& a, const ElasticMaterial& b,
+                                const ContactSpec& spec, const char* where) {
+  check_rolling(spec.rolling, where);
+  return {make_hertz_mindlin(a, b, spec, where), spec.rolling};
+}
+
+CriticalDt critical_dt(const HertzMindlin& law, const ElasticMaterial& stone, double radius,
+                       double density, double v_max) {
+  CriticalDt out;
+  const double g = stone.youngs_modulus / (2.0 * (1.0 + stone.poisson_ratio));
+  out.rayleigh = kPi * radius * std::sqrt(density / g) / (0.1631 * stone.poisson_ratio + 0.8766);
+  const double m = density * 4.0 / 3.0 * kPi * radius * radius * radius;
+  const double v = std::max(v_max, 1e-300);
+  out.hertz = 2.87 * std::pow(m * m / (0.5 * radius * law.youngs_eff * law.youngs_eff * v), 0.2);
+  if (!(v_max > 0.0)) out.hertz = std::numeric_limits<double>::infinity();
+  return out;
+}
+
+double hertz_contact_time(double youngs_eff, double r_eff, double m_eff, double v0) {
+  return 2.868 * std::pow(m_eff * m_eff / (r_eff * youngs_eff * youngs_eff * v0), 0.2);
+}
+
+}  // namespace riprap::dem

@@ -1,0 +1,192 @@
+#pragma once
+// Hertz-Mindlin "no slip" contact law in the LIGGGHTS / EDEM form (`model hertz tangential
+// history`), and the rolling-resistance slot (`none`, `cdt`, `epsd`). Formulas follow
+// shared/data/ORACLES.md sections 2.1-2.6; references:
+//   Hertz normal force, Johnson (1985) Contact Mechanics; viscoelastic damping after Tsuji,
+//   Tanaka & Ishida (1992) Powder Technol. 71:239, in the LIGGGHTS beta(e) form;
+//   Mindlin tangential spring with history, Mindlin & Deresiewicz (1953), truncated at Coulomb;
+//   EPSD rolling, Ai, Chen, Rotter & Ooi (2011) Powder Technol. 206:269-282.
+//
+// Common form, with n the unit normal from partner j (or the wall) to particle i:
+//   F_n = k_n d_n - g_n v_n,  k_n = 4/3 Y* sqrt(R* d_n),  g_n = -2 sqrt(5/6) beta sqrt(S_n m*)
+//   F_t = -k_t xi - g_t v_t (or mu |F_n| xi_hat when sliding),  k_t = S_t = 8 G* sqrt(R* d_n)
+//   beta = ln e / sqrt(ln^2 e + pi^2)
+// Kernels are free inline functions over plain parameter structs (STYLE.md section 2.6); the
+// pair loop is templated on the law and visited once.
+#include <cmath>
+#include <variant>
+
+#include "common/vec3.hpp"
+
+namespace riprap::dem {
+
+/// Elastic constants of one body. youngs_modulus = +infinity makes a rigid body (a rigid bed).
+struct ElasticMaterial {
+  double youngs_modulus = 5.0e10;  ///< Y [Pa] (the study: 50 GPa)
+  double poisson_ratio = 0.45;     ///< nu [-]
+};
+
+/// Rolling slot, null model: no rolling resistance.
+struct RollingNone {};
+/// Constant directional torque: tau_r = -mu_r (k_n d_n) R* w_hat (ORACLES 2.4).
+struct RollingCdt {
+  double coefficient = 0.1;  ///< mu_r [-]
+};
+/// Elastic-plastic spring-dashpot (Ai et al. 2011): k_r = 2.25 k_n mu_r^2 R*^2, |M| <= mu_r R* F_n.
+struct RollingEpsd {
+  double coefficient = 0.1;      ///< mu_r [-]
+  double viscous_damping = 0.5;  ///< eta_r [-] (the study's "rotational damping" 0.5)
+};
+using RollingLaw = std::variant<RollingNone, RollingCdt, RollingEpsd>;
+
+/// What a scene says about one pair type (stone-stone, stone-bed, stone-wall).
+struct ContactSpec {
+  double restitution = 0.3;  ///< e in (0, 1] [-]
+  double friction = 0.5;     ///< Coulomb mu >= 0 [-]
+  bool limit_force = false;  ///< true: F_n = max(F_n, 0) (no viscous attraction, ORACLES 2.5)
+  RollingLaw rolling = RollingNone{};
+};
+
+/// Hertz-Mindlin parameters of one pair type, effective properties precomputed (ORACLES 2.1).
+struct HertzMindlin {
+  double youngs_eff = 0.0;  ///< Y* [Pa]
+  double shear_eff = 0.0;   ///< G* [Pa]
+  double beta = 0.0;        ///< ln e / sqrt(ln^2 e + pi^2) (<= 0)
+  double friction = 0.0;    ///< mu [-]
+  bool limit_force = false;
+};
+using ContactLaw = std::variant<HertzMindlin>;
+
+/// The law of one pair type: normal/tangential law plus rolling slot.
+struct ContactModel {
+  ContactLaw law;
+  RollingLaw rolling;
+};
+
+/// Builds the pair law of materials a and b (LIGGGHTS createYeff/createGeff/createBetaEff).
+/// Throws InputError (pointer `where`) for e outside (0, 1], mu < 0, nu outside (-1, 0.5].
+HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial& b,
+                                const ContactSpec& spec, const char* where = "/material");
+ContactModel make_contact_model(const ElasticMaterial& a, const ElasticMaterial& b,
+                                const ContactSpec& spec, const char* where = "/material");
+
+/// Time-step estimates of ORACLES 2.6 for a stone of the given radius, density and material.
+struct CriticalDt {
+  double rayleigh = 0.0;  ///< pi r sqrt(rho/G) / (0.1631 nu + 0.8766) [s]
+  double hertz = 0.0;     ///< 2.87 (m^2 / (r/2 Y*^2 v_max))^(1/5), LIGGGHTS convention [s]
+};
+CriticalDt critical_dt(const HertzMindlin& law, const ElasticMaterial& stone, double radius,
+                       double density, double v_max);
+/// Analytic elastic Hertz collision (Johnson 1985): duration 2.868 (m*^2/(R* Y*^2 v0))^(1/5).
+double hertz_contact_time(double youngs_eff, double r_eff, double m_eff, double v0);
+
+/// Geometry and kinematics of one touching contact.
+struct ContactGeom {
+  Vec3 n;                 ///< unit normal from j (or the wall) to i
+  double overlap;         ///< d_n > 0 [m]
+  double r_eff;           ///< R* [m]
+  double m_eff;           ///< m* [kg]
+  double arm_i, arm_j;    ///< contact radii r - d_n/2 [m] (arm_j = 0 for a wall)
+  Vec3 v_rel;             ///< v_i - v_j of the centres [m/s]
+  Vec3 omega_i, omega_j;  ///< angular velocities [rad/s] (omega_j = 0 for a wall)
+  double mr2_i, mr2_j;    ///< m r^2 of each body, for the EPSD rolling inertia (mr2_j = 0: wall)
+};
+
+/// Per-contact memory: Mindlin shear displacement and EPSD rolling spring torque.
+struct ContactHistory {
+  Vec3 shear = Vec3::Zero();    ///< xi [m], kept in the tangent plane
+  Vec3 rolling = Vec3::Zero();  ///< M_k [N m], torque on i
+};
+
+/// Result of one contact: force on i (j gets -force), torques on i and j.
+struct ContactForce {
+  Vec3 force;
+  Vec3 torque_i;
+  Vec3 torque_j;
+  double normal;  ///< signed F_n [N]
+  double kn;      ///< 4/3 Y* sqrt(R* d_n) [N/m]
+  bool sliding;   ///< Coulomb limit active
+};
+
+inline constexpr double kSqrt5over6 = 0.912870929175276855;
+
+/// Hertz normal + Mindlin tangential force (ORACLES 2.2-2.3); updates the shear history.
+inline ContactForce contact_force(const HertzMindlin& law, const ContactGeom& g, ContactHistory& h,
+                                  double dt) {
+  const double sqrt_rd = std::sqrt(g.r_eff * g.overlap);
+  const double kn = (4.0 / 3.0) * law.youngs_eff * sqrt_rd;
+  const double sn = 2.0 * law.youngs_eff * sqrt_rd;
+  const double gamma_n = -2.0 * kSqrt5over6 * law.beta * std::sqrt(sn * g.m_eff);
+  const double vn = g.v_rel.dot(g.n);
+  double fn = kn * g.overlap - gamma_n * vn;
+  if (law.limit_force && fn < 0.0) fn = 0.0;
+  // Relative velocity of the contact points: v_i - c_i w_i x n - (v_j + c_j w_j x n).
+  const Vec3 vc = g.v_rel - (g.arm_i * g.omega_i + g.arm_j * g.omega_j).cross(g.n);
+  const Vec3 vt = vc - vc.dot(g.n) * g.n;
+  h.shear += vt * dt;
+  h.shear -= h.shear.dot(g.n) * g.n;  // rotate the history into the current tangent plane
+  const double kt = 8.0 * law.shear_eff * sqrt_rd;
+  Vec3 ft = -kt * h.shear;
+  const double ft_max = law.friction * std::abs(fn);
+  const double ft2 = ft.squaredNorm();
+  bool sliding = false;
+  if (ft2 > ft_max * ft_max) {
+    ft *= ft_max / std::sqrt(ft2);
+    h.shear = ft / -kt;
+    sliding = true;
+  } else {
+    const double gamma_t = -2.0 * kSqrt5over6 * law.beta * std::sqrt(kt * g.m_eff);
+    ft -= gamma_t * vt;
+  }
+  const Vec3 nxft = g.n.cross(ft);
+  return {fn * g.n + ft, -g.arm_i * nxft, -g.arm_j * nxft, fn, kn, sliding};
+}
+
+inline void rolling_torque(const RollingNone&, const ContactGeom&, ContactHistory&, double,
+                           ContactForce&) {}
+
+/// CDT: torque of magnitude mu_r k_n d_n R* against the tangential relative rotation.
+inline void rolling_torque(const RollingCdt& r, const ContactGeom& g, ContactHistory&, double,
+                           ContactForce& c) {
+  Vec3 w = g.omega_i - g.omega_j;
+  w -= w.dot(g.n) * g.n;
+  const double wn = w.norm();
+  if (wn <= 1e-300) return;
+  const Vec3 tau = (-r.coefficient * c.kn * g.overlap * g.r_eff / wn) * w;
+  c.torque_i += tau;
+  c.torque_j -= tau;
+}
+
+/// EPSD (Ai et al. 2011, their eqs. 13-17 as in LIGGGHTS rolling_model_epsd).
+inline void rolling_torque(const RollingEpsd& r, const ContactGeom& g, ContactHistory& h, double dt,
+                           ContactForce& c) {
+  Vec3 w = g.omega_i - g.omega_j;
+  w -= w.dot(g.n) * g.n;
+  const double kr = 2.25 * c.kn * r.coefficient * r.coefficient * g.r_eff * g.r_eff;
+  h.rolling -= kr * dt * w;
+  h.rolling -= h.rolling.dot(g.n) * g.n;
+  const double m_max = r.coefficient * g.r_eff * std::abs(c.normal);
+  const double m2 = h.rolling.squaredNorm();
+  Vec3 tau;
+  if (m2 > m_max * m_max) {
+    h.rolling *= m_max / std::sqrt(m2);
+    tau = h.rolling;
+  } else {
+    const double ir = g.mr2_j > 0.0 ? 1.4 * g.mr2_i * g.mr2_j / (g.mr2_i + g.mr2_j)
+                                    : 1.4 * g.m_eff * g.r_eff * g.r_eff;
+    tau = h.rolling - r.viscous_damping * 2.0 * std::sqrt(ir * kr) * w;
+  }
+  c.torque_i += tau;
+  c.torque_j -= tau;
+}
+
+/// Full contact: law then rolling slot.
+template <class Law, class Roll>
+inline ContactForce contact(const Law& law, const Roll& roll, const ContactGeom& g,
+                            ContactHistory& h, double dt) {
+  ContactForce c = contact_force(law, g, h, dt);
+  rolling_torque(roll, g, h, dt, c);
+  return c;
+}
+
+}  // namespace riprap::dem

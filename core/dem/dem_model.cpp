@@ -1,0 +1,102 @@
+#include "dem/dem_model.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace riprap::dem {
+
+BedPlane sloped_bed(double slope_deg) {
+  const double s = slope_deg * kPi / 180.0;
+  return {Vec3::Zero(), Vec3(std::sin(s), 0.0, std::cos(s))};
+}
+
+namespace {
+
+void check_positive(double v, const char* key, const char* allowed) {
+  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(key, std::to_string(v), allowed);
+}
+
+void check_step_spec(const StepSpec& t) {
+  if (!(t.dem_step >= 0.0) || !std::isfinite(t.dem_step))
+    throw InputError("/time/dem_step", std::to_string(t.dem_step), ">= 0 s (0 = automatic)");
+  check_positive(t.rayleigh_fraction, "/time/rayleigh_fraction", "(0, 1]");
+  check_positive(t.hertz_fraction, "/time/hertz_fraction", "(0, 1]");
+  check_positive(t.drag_fraction, "/time/drag_fraction", "> 0");
+  check_positive(t.min_step, "/time/min_step", "> 0 s");
+  if (t.rayleigh_fraction > 1.0)
+    throw InputError("/time/rayleigh_fraction", std::to_string(t.rayleigh_fraction), "(0, 1]");
+  if (!(t.reach_safety >= 1.0))
+    throw InputError("/time/reach_safety", std::to_string(t.reach_safety), ">= 1");
+  if (t.max_substeps <= 0)
+    throw InputError("/time/max_substeps", std::to_string(t.max_substeps), "> 0");
+}
+
+}  // namespace
+
+DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
+  check_step_spec(spec.time);
+  DemModel m;
+  m.stone = spec.stone;
+  m.stone_stone = make_contact_model(spec.stone, spec.stone, spec.stone_stone, "/contact");
+  m.stone_bed = make_contact_model(spec.stone, spec.bed_material, spec.stone_bed, "/bed/contact");
+  m.stone_wall =
+      make_contact_model(spec.stone, spec.wall_material, spec.stone_wall, "/walls/contact");
+  m.bed = spec.bed;
+  if (m.bed) {
+    const double nn = m.bed->normal.norm();
+    if (!(nn > 0.0) || !std::isfinite(nn))
+      throw InputError("/bed/normal", "zero or non-finite", "a non-zero vector");
+    m.bed->normal /= nn;
+  }
+  m.walls = spec.walls;
+  if (m.walls.x_min && m.walls.x_max && !(*m.walls.x_min < *m.walls.x_max))
+    throw InputError("/domain/x", std::to_string(*m.walls.x_min), "x_min < x_max");
+  if (m.walls.y_min && m.walls.y_max && !(*m.walls.y_min < *m.walls.y_max))
+    throw InputError("/domain/y", std::to_string(*m.walls.y_min), "y_min < y_max");
+  m.time = spec.time;
+  m.overlap_limit = spec.overlap_limit;
+  check_positive(spec.overlap_limit, "/contact/overlap_limit", "> 0");
+  m.r_min = std::numeric_limits<double>::infinity();
+  m.rayleigh_min = std::numeric_limits<double>::infinity();
+  const auto& hm = std::get<HertzMindlin>(m.stone_stone.law);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    if (!(r > 0.0) || !(p.mass[i] > 0.0))
+      throw InputError("/stones", "radius or mass of stone " + std::to_string(p.id[i]), "> 0");
+    m.r_max = std::max(m.r_max, r);
+    m.r_min = std::min(m.r_min, r);
+    const double rho = p.mass[i] / (4.0 / 3.0 * kPi * r * r * r);
+    m.rayleigh_min = std::min(m.rayleigh_min, critical_dt(hm, m.stone, r, rho, 0.0).rayleigh);
+  }
+  m.skin = spec.skin > 0.0 ? spec.skin : spec.skin_fraction * 2.0 * m.r_max;
+  if (!(m.skin > 0.0) && p.size() > 0)
+    throw InputError("/contact/skin_fraction", std::to_string(spec.skin_fraction), "> 0");
+  if (spec.time.dem_step > 0.0 && p.size() > 0 && spec.time.dem_step > m.rayleigh_min)
+    throw InputError("/time/dem_step", std::to_string(spec.time.dem_step),
+                     "<= " + std::to_string(m.rayleigh_min) +
+                         " s (Rayleigh time of the smallest stone, r = " + std::to_string(m.r_min) +
+                         " m; 0 = automatic)");
+  return m;
+}
+
+void DemState::resize(const Particles& p) {
+  const std::size_t n = p.size();
+  if (wall_history.size() == n) return;
+  wall_history.resize(n);
+  force.resize(n, Vec3::Zero());
+  torque.resize(n, Vec3::Zero());
+  load.resize(n);
+  landing_time.resize(n, std::numeric_limits<double>::quiet_NaN());
+  landing_position.resize(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+  touching.resize(n, 0);
+  contact_mode.resize(n, 0);
+  slack.resize(n, std::numeric_limits<double>::infinity());
+  if (pairs.offset.size() < n + 1)
+    pairs.offset.resize(n + 1, pairs.offset.empty() ? 0 : pairs.offset.back());
+  pairs.x_build.resize(n, Vec3::Zero());
+}
+
+}  // namespace riprap::dem

@@ -1,0 +1,121 @@
+#pragma once
+// DEM setup (typed spec the scene parser fills), the immutable model built from it, and the
+// mutable solver state (contact history, neighbour list, events). The stepping algorithm is
+// documented in dem/advance.hpp.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/neighbor.hpp"
+#include "dem/particles.hpp"
+
+namespace riprap::dem {
+
+/// The bed: an infinite plane through `point` with unit `normal` pointing into the water.
+struct BedPlane {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+};
+/// A bed through the origin descending downstream (+x) by slope_deg: z = -tan(slope) x.
+BedPlane sloped_bed(double slope_deg);
+
+/// Optional axis-aligned side walls (the domain's closed sides); unset = open.
+struct SideWalls {
+  std::optional<double> x_min, x_max, y_min, y_max;  ///< [m]
+};
+
+/// Wall slots of the per-particle wall history.
+enum WallSlot : int { kBed = 0, kXMin = 1, kXMax = 2, kYMin = 3, kYMax = 4, kWallSlots = 5 };
+
+/// Time stepping (keys under /time).
+struct StepSpec {
+  double dem_step = 0.0;           ///< /time/dem_step: fixed contact step [s]; 0 = automatic
+  double rayleigh_fraction = 0.2;  ///< automatic contact step <= this x Rayleigh time
+  double hertz_fraction = 0.05;    ///< ... and <= this x Hertz estimate at the current v_max
+  double drag_fraction = 0.2;      ///< free-flight step <= this x (m + m_a) / beta
+  bool free_flight = true;         ///< false: every active stone takes contact steps
+  double reach_safety = 2.0;       ///< free-flight reach = safety x predicted travel + skin
+  double min_step = 1e-10;         ///< guard: contact step below this is an error [s]
+  std::int64_t max_substeps = 20'000'000;  ///< guard per advance() call
+};
+
+/// Everything the DEM needs from a scene.
+struct DemSpec {
+  ElasticMaterial stone;          ///< /material (stones)
+  ElasticMaterial bed_material;   ///< /bed/material (default: same rock as the stones)
+  ElasticMaterial wall_material;  ///< side walls
+  ContactSpec stone_stone;        ///< /contact
+  ContactSpec stone_bed;          ///< /bed/contact
+  ContactSpec stone_wall;
+  std::optional<BedPlane> bed = BedPlane{};  ///< nullopt: no bed
+  SideWalls walls;
+  StepSpec time;
+  double skin_fraction = 0.05;  ///< Verlet skin = this x largest diameter
+  double skin = 0.0;            ///< explicit skin [m] (overrides skin_fraction if > 0)
+  double overlap_limit = 0.05;  ///< guard: overlap / smaller radius above this is an error
+};
+
+/// Immutable after setup.
+struct DemModel {
+  ContactModel stone_stone, stone_bed, stone_wall;
+  ElasticMaterial stone;
+  std::optional<BedPlane> bed;
+  SideWalls walls;
+  StepSpec time;
+  double skin = 0.0;
+  double r_max = 0.0, r_min = 0.0;
+  double rayleigh_min = 0.0;  ///< smallest Rayleigh time over all stones [s]
+  double overlap_limit = 0.05;
+};
+
+/// Validates the spec against the stones (also the not-yet-active ones) and builds the model.
+/// Throws InputError naming the key; a fixed dem_step above the Rayleigh time of the smallest
+/// stone is refused with the computed limit.
+DemModel make_dem_model(const DemSpec& spec, const Particles& p);
+
+/// External (fluid) load on one particle at its current state, from the coupling layer.
+struct ParticleLoad {
+  Vec3 force = Vec3::Zero();           ///< explicit force: gravity, buoyancy, grad p, ... [N]
+  double drag_coeff = 0.0;             ///< beta in drag = beta (u_f - v) [kg/s], >= 0
+  Vec3 fluid_velocity = Vec3::Zero();  ///< u_f [m/s]
+  double added_mass = 0.0;             ///< added to the translational inertia [kg]
+  Vec3 torque = Vec3::Zero();          ///< explicit torque [N m]
+};
+
+/// Statistics of one advance() call.
+struct AdvanceStats {
+  std::int64_t contact_substeps = 0;  ///< contact-mode substeps (shared by the contact set)
+  std::int64_t free_substeps = 0;     ///< per-particle free-flight steps, summed
+  std::int64_t particle_steps = 0;    ///< particle-steps actually integrated
+  double dt_min = 0.0, dt_max = 0.0;  ///< smallest / largest step used [s]
+  std::size_t contact_mode = 0;       ///< stones that took contact steps
+  std::size_t free_mode = 0;          ///< stones that flew free
+  std::size_t contacts = 0;           ///< touching pairs + wall contacts at the end
+  std::size_t max_contacts = 0;       ///< largest count seen at any substep
+  std::size_t rebuilds = 0;           ///< neighbour-list rebuilds
+  int fallbacks = 0;  ///< free-flight assumption broken: step redone in contact mode
+};
+
+/// Mutable DEM state kept between advance() calls (size follows the particles).
+struct DemState {
+  PairList pairs;
+  CellGrid grid;
+  std::vector<std::array<ContactHistory, kWallSlots>> wall_history;
+  std::vector<Vec3> force, torque;         ///< contact force / torque of the last substep
+  std::vector<ParticleLoad> load;          ///< external load at the current state
+  std::vector<double> landing_time;        ///< first bed contact [s]; NaN until it happens
+  std::vector<Vec3> landing_position;      ///< centre at first bed contact [m]
+  std::vector<std::uint8_t> touching;      ///< 1 if the stone touched anything at the last substep
+  std::vector<std::uint8_t> contact_mode;  ///< 1 if the stone took contact steps last call
+  std::vector<std::uint32_t> members;      ///< scratch: indices in contact mode
+  std::vector<double> slack;               ///< scratch: free-flight guarantee per particle [m]
+  std::size_t contacts = 0;                ///< touching pairs + wall contacts at the last substep
+  double t = 0.0;                          ///< current time [s]
+
+  /// Grows every per-particle array to p.size() (new stones start without history).
+  void resize(const Particles& p);
+};
+
+}  // namespace riprap::dem

@@ -1,0 +1,186 @@
+#include "dem/forces.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace riprap::dem::detail {
+
+namespace {
+
+[[noreturn]] void overlap_error(const Particles& p, std::uint32_t i, std::int64_t other,
+                                double overlap, double limit) {
+  throw NumericalError("overlap", "stone " + std::to_string(p.id[i]),
+                       "overlap " + std::to_string(overlap) + " m with " +
+                           (other >= 0 ? "stone " + std::to_string(other) : std::string("a wall")) +
+                           " exceeds " + std::to_string(limit) + " m (time step too large?)");
+}
+
+/// Pair contacts of the Verlet list, templated on the law so the kernel inlines (STYLE 2.6).
+template <class Law, class Roll>
+std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemState& st, double dt,
+                      double overlap_limit) {
+  PairList& pl = st.pairs;
+  std::size_t touching = 0;
+  for (const std::uint32_t i : st.members) {
+    const std::uint32_t kb = pl.offset[i], ke = pl.offset[i + 1];
+    if (kb == ke) continue;
+    const Vec3 xi = p.x[i], vi = p.v[i], wi = p.omega[i];
+    const double ri = p.radius[i], mi = p.mass[i];
+    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    bool any = false;
+    for (std::uint32_t k = kb; k < ke; ++k) {
+      const std::uint32_t j = pl.partner[k];
+      const Vec3 d = xi - p.x[j];
+      const double rj = p.radius[j], rs = ri + rj, d2 = d.squaredNorm();
+      ContactHistory& h = pl.history[k];
+      if (d2 >= rs * rs) {
+        h = ContactHistory{};
+        continue;
+      }
+      const double dist = std::sqrt(d2), overlap = rs - dist;
+      if (overlap > overlap_limit * std::min(ri, rj) || !(dist > 0.0))
+        overlap_error(p, i, p.id[j], overlap, overlap_limit * std::min(ri, rj));
+      const double mj = p.mass[j];
+      const ContactGeom g{
+          d / dist,           overlap,     ri * rj / rs, mi * mj / (mi + mj), ri - 0.5 * overlap,
+          rj - 0.5 * overlap, vi - p.v[j], wi,           p.omega[j],          mi * ri * ri,
+          mj * rj * rj};
+      const ContactForce c = contact(law, roll, g, h, dt);
+      fi += c.force;
+      ti += c.torque_i;
+      st.force[j] -= c.force;
+      st.torque[j] += c.torque_j;
+      st.touching[j] = 1;
+      any = true;
+      ++touching;
+    }
+    if (any) st.touching[i] = 1;
+    st.force[i] += fi;
+    st.torque[i] += ti;
+  }
+  return touching;
+}
+
+/// One plane contact of stone i: signed distance `dist` of the centre from the plane along
+/// the unit normal n (into the domain).
+template <class Law, class Roll>
+bool wall_contact(const Law& law, const Roll& roll, const Particles& p, DemState& st,
+                  std::uint32_t i, const Vec3& n, double dist, ContactHistory& h, double dt,
+                  double overlap_limit) {
+  const double r = p.radius[i], overlap = r - dist;
+  if (overlap <= 0.0) {
+    h = ContactHistory{};
+    return false;
+  }
+  if (overlap > overlap_limit * r) overlap_error(p, i, -1, overlap, overlap_limit * r);
+  const double m = p.mass[i];
+  const ContactGeom g{n,          overlap,      r,         m,  r - 0.5 * overlap, 0.0, p.v[i],
+                      p.omega[i], Vec3::Zero(), m * r * r, 0.0};
+  const ContactForce c = contact(law, roll, g, h, dt);
+  st.force[i] += c.force;
+  st.torque[i] += c.torque_i;
+  st.touching[i] = 1;
+  return true;
+}
+
+template <class Law, class Roll>
+std::size_t bed_loop(const Law& law, const Roll& roll, const BedPlane& bed, const Particles& p,
+                     DemState& st, double dt, double t, double overlap_limit) {
+  std::size_t n = 0;
+  for (const std::uint32_t i : st.members) {
+    const double dist = (p.x[i] - bed.point).dot(bed.normal);
+    if (wall_contact(law, roll, p, st, i, bed.normal, dist, st.wall_history[i][kBed], dt,
+                     overlap_limit)) {
+      ++n;
+      if (std::isnan(st.landing_time[i])) {
+        st.landing_time[i] = t;
+        st.landing_position[i] = p.x[i];
+      }
+    }
+  }
+  return n;
+}
+
+template <class Law, class Roll>
+std::size_t side_loop(const Law& law, const Roll& roll, const SideWalls& w, const Particles& p,
+                      DemState& st, double dt, double overlap_limit) {
+  std::size_t n = 0;
+  const auto one = [&](std::uint32_t i, const std::optional<double>& pos, int axis, double sign,
+                       int slot) {
+    if (!pos) return;
+    Vec3 nrm = Vec3::Zero();
+    nrm[axis] = sign;
+    const double dist = sign * (p.x[i][axis] - *pos);
+    if (p.radius[i] <= dist) {  // fast path: the common free case
+      st.wall_history[i][slot] = ContactHistory{};
+      return;
+    }
+    n += wall_contact(law, roll, p, st, i, nrm, dist, st.wall_history[i][slot], dt, overlap_limit);
+  };
+  for (const std::uint32_t i : st.members) {
+    one(i, w.x_min, 0, 1.0, kXMin);
+    one(i, w.x_max, 0, -1.0, kXMax);
+    one(i, w.y_min, 1, 1.0, kYMin);
+    one(i, w.y_max, 1, -1.0, kYMax);
+  }
+  return n;
+}
+
+}  // namespace
+
+void contact_forces(const DemModel& m, DemState& st, const Particles& p, double dt, double t) {
+  for (const std::uint32_t i : st.members) {
+    st.force[i].setZero();
+    st.torque[i].setZero();
+    st.touching[i] = 0;
+  }
+  std::size_t n =
+      std::visit([&](const auto& law,
+                     const auto& roll) { return pair_loop(law, roll, p, st, dt, m.overlap_limit); },
+                 m.stone_stone.law, m.stone_stone.rolling);
+  if (m.bed)
+    n += std::visit(
+        [&](const auto& law, const auto& roll) {
+          return bed_loop(law, roll, *m.bed, p, st, dt, t, m.overlap_limit);
+        },
+        m.stone_bed.law, m.stone_bed.rolling);
+  if (m.walls.x_min || m.walls.x_max || m.walls.y_min || m.walls.y_max)
+    n += std::visit(
+        [&](const auto& law, const auto& roll) {
+          return side_loop(law, roll, m.walls, p, st, dt, m.overlap_limit);
+        },
+        m.stone_wall.law, m.stone_wall.rolling);
+  st.contacts = n;
+}
+
+double contact_step(const DemModel& m, const DemState& st, const Particles& p, double v_max) {
+  if (m.time.dem_step > 0.0) return m.time.dem_step;
+  double dt = std::numeric_limits<double>::infinity();
+  std::uint32_t worst = 0;
+  const auto& hm = std::get<HertzMindlin>(m.stone_stone.law);
+  double r_seen = std::numeric_limits<double>::infinity();
+  for (const std::uint32_t i : st.members) {
+    const double r = p.radius[i];
+    if (r >= r_seen) continue;  // the smallest stone sets both estimates
+    r_seen = r;
+    const double rho = p.mass[i] / (4.0 / 3.0 * kPi * r * r * r);
+    const CriticalDt c = critical_dt(hm, m.stone, r, rho, v_max);
+    const double d =
+        std::min(m.time.rayleigh_fraction * c.rayleigh, m.time.hertz_fraction * c.hertz);
+    if (d < dt) {
+      dt = d;
+      worst = i;
+    }
+  }
+  if (!(dt >= m.time.min_step))
+    throw NumericalError("step_too_small", "stone " + std::to_string(p.id[worst]),
+                         "contact step " + std::to_string(dt) + " s below /time/min_step " +
+                             std::to_string(m.time.min_step) + " s (v_max " +
+                             std::to_string(v_max) + " m/s)");
+  return dt;
+}
+
+}  // namespace riprap::dem::detail

@@ -1,0 +1,102 @@
+#include "dem/neighbor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace riprap::dem {
+
+void CellGrid::build(const Particles& p, std::span<const std::uint32_t> members, double min_cell) {
+  Vec3 hi = Vec3::Constant(-1e300);
+  lo = Vec3::Constant(1e300);
+  for (auto i : members) {
+    lo = lo.cwiseMin(p.x[i]);
+    hi = hi.cwiseMax(p.x[i]);
+  }
+  if (members.empty()) lo = hi = Vec3::Zero();
+  h = min_cell;
+  const double cap = 2.0 * static_cast<double>(members.size()) + 27.0;
+  for (int guard = 0;; ++guard) {
+    const Vec3 ext = (hi - lo) / h;
+    const double cells =
+        (std::floor(ext.x()) + 1) * (std::floor(ext.y()) + 1) * (std::floor(ext.z()) + 1);
+    if (cells <= cap) break;
+    h *= std::cbrt(cells / cap) * 1.01;
+    if (guard > 100 || !std::isfinite(h))
+      throw NumericalError("cell_grid", "neighbour search", "non-finite particle extent");
+  }
+  nx = static_cast<int>((hi.x() - lo.x()) / h) + 1;
+  ny = static_cast<int>((hi.y() - lo.y()) / h) + 1;
+  nz = static_cast<int>((hi.z() - lo.z()) / h) + 1;
+  const std::size_t ncell = static_cast<std::size_t>(nx) * ny * nz;
+  start.assign(ncell + 1, 0);
+  cell_of.resize(members.size());
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const int c = cell_index(p.x[members[k]]);
+    cell_of[k] = static_cast<std::uint32_t>(c);
+    ++start[static_cast<std::size_t>(c) + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  sorted.resize(members.size());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < members.size(); ++k) sorted[fill[cell_of[k]]++] = members[k];
+}
+
+int CellGrid::cell_index(const Vec3& x) const {
+  const auto clampi = [](double v, int n) { return std::clamp(static_cast<int>(v), 0, n - 1); };
+  const int cx = clampi((x.x() - lo.x()) / h, nx);
+  const int cy = clampi((x.y() - lo.y()) / h, ny);
+  const int cz = clampi((x.z() - lo.z()) / h, nz);
+  return (cz * ny + cy) * nx + cx;
+}
+
+const ContactHistory* PairList::find(std::uint32_t i, std::uint32_t j) const {
+  if (i + 1 >= offset.size()) return nullptr;
+  for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k)
+    if (partner[k] == j) return &history[k];
+  return nullptr;
+}
+
+void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> members, double r_max,
+                       CellGrid& grid) {
+  const std::size_t n = p.size();
+  grid.build(p, members, 2.0 * r_max + skin);
+  std::vector<std::uint32_t> new_offset(n + 1, 0);
+  std::vector<std::uint32_t> new_partner;
+  std::vector<ContactHistory> new_history;
+  new_partner.reserve(partner.size() + members.size());
+  new_history.reserve(partner.size() + members.size());
+  std::size_t row = 0;
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const std::uint32_t i = members[k];
+    for (; row <= i; ++row) new_offset[row] = static_cast<std::uint32_t>(new_partner.size());
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i] + skin;
+    grid.for_each_near(static_cast<int>(grid.cell_of[k]), [&](std::uint32_t j) {
+      if (j <= i) return;
+      const double cut = ri + p.radius[j];
+      if ((xi - p.x[j]).squaredNorm() >= cut * cut) return;
+      new_partner.push_back(j);
+      const ContactHistory* old = find(i, j);
+      new_history.push_back(old ? *old : ContactHistory{});
+    });
+  }
+  for (; row <= n; ++row) new_offset[row] = static_cast<std::uint32_t>(new_partner.size());
+  offset.swap(new_offset);
+  partner.swap(new_partner);
+  history.swap(new_history);
+  x_build.resize(n);
+  for (auto i : members) x_build[i] = p.x[i];
+  ++builds;
+}
+
+bool PairList::needs_rebuild(const Particles& p, std::span<const std::uint32_t> members) const {
+  const double lim = 0.25 * skin * skin;
+  for (auto i : members)
+    if ((p.x[i] - x_build[i]).squaredNorm() > lim) return true;
+  return false;
+}
+
+}  // namespace riprap::dem

@@ -1,0 +1,62 @@
+#pragma once
+// Neighbour search: linked cells (cell edge = 2 r_max + skin, so any size ratio is correct: a
+// small stone scans the 27 cells around it and finds every partner within r_i + r_j + skin)
+// and a Verlet half list (i < j) in CSR form, rebuilt when any member has moved more than
+// skin/2 since the last build. Each pair carries its ContactHistory; a rebuild copies the history
+// of pairs that survive (Verlet 1967; Allen & Tildesley, Computer Simulation of Liquids, 5.3).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/particles.hpp"
+
+namespace riprap::dem {
+
+/// Counting-sort cell grid over a set of particles.
+struct CellGrid {
+  Vec3 lo = Vec3::Zero();
+  double h = 1.0;  ///< cell edge [m]
+  int nx = 1, ny = 1, nz = 1;
+  std::vector<std::uint32_t> start;    ///< size cells + 1
+  std::vector<std::uint32_t> sorted;   ///< particle indices by cell
+  std::vector<std::uint32_t> cell_of;  ///< per member (same order as the members span)
+
+  /// Bins `members` (particle indices) of p with cells of edge >= min_cell. The cell count is
+  /// capped near 2 x members + 27 (the edge grows instead), so sparse clouds stay O(N).
+  void build(const Particles& p, std::span<const std::uint32_t> members, double min_cell);
+  int cell_index(const Vec3& x) const;
+  /// Calls f(j) for every binned particle in the 27 cells around cell c.
+  template <class F>
+  void for_each_near(int c, F&& f) const {
+    const int cz = c / (nx * ny), cy = (c / nx) % ny, cx = c % nx;
+    for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz - 1); ++z)
+      for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y)
+        for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx - 1); ++x) {
+          const int k = (z * ny + y) * nx + x;
+          for (std::uint32_t s = start[k]; s < start[k + 1]; ++s) f(sorted[s]);
+        }
+  }
+};
+
+/// Verlet half list with per-pair contact history.
+struct PairList {
+  std::vector<std::uint32_t> offset;  ///< size n + 1; row i = [offset[i], offset[i+1])
+  std::vector<std::uint32_t> partner;
+  std::vector<ContactHistory> history;
+  std::vector<Vec3> x_build;  ///< positions at the last build (all n)
+  double skin = 0.0;
+  std::size_t builds = 0;
+
+  std::size_t pairs() const { return partner.size(); }
+  /// Rebuilds over `members` (ascending particle indices), keeping the history of pairs that
+  /// were already listed.
+  void rebuild(const Particles& p, std::span<const std::uint32_t> members, double r_max,
+               CellGrid& grid);
+  /// True if a member moved more than skin/2 since the last build.
+  bool needs_rebuild(const Particles& p, std::span<const std::uint32_t> members) const;
+  /// History of pair (i, j) if listed, else nullptr.
+  const ContactHistory* find(std::uint32_t i, std::uint32_t j) const;
+};
+
+}  // namespace riprap::dem
