@@ -1,6 +1,57 @@
-// Placeholder while the foundation work lands the CLI.
+// riprap command line: argument parsing and exit codes only (no physics here).
+//   0 ok, 2 bad input (the message names the key, the value and what is allowed), 1 internal
+//   failure.
 #include <cstdio>
-int main() {
-  std::puts("riprap " RIPRAP_VERSION);
-  return 0;
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "common/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{"riprap: predicts where dumped rock lands under water (CFD-DEM)"};
+  cli.set_version_flag("--version", std::string("riprap ") + RIPRAP_VERSION);
+  cli.require_subcommand(1);
+
+  riprap::app::RunOptions run;
+  auto* run_cmd =
+      cli.add_subcommand("run", "Run a scene: writes summary.json and report.html to DIR");
+  run_cmd->add_option("scene", run.scene, "Scene file (JSON, // comments allowed)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--out,-o", run.out, "Output folder (created)")->required();
+  run_cmd->add_option("--set", run.overrides, "Override one key: key.path=value (repeatable)");
+  run_cmd->add_flag("--quiet,-q", run.quiet, "No progress and no result table");
+
+  std::string check_scene;
+  std::vector<std::string> check_overrides;
+  auto* check_cmd = cli.add_subcommand("check", "Validate a scene without running it");
+  check_cmd->add_option("scene", check_scene, "Scene file")->required()->check(CLI::ExistingFile);
+  check_cmd->add_option("--set", check_overrides, "Override one key: key.path=value (repeatable)");
+
+  std::string report_dir;
+  auto* report_cmd = cli.add_subcommand("report", "Rebuild DIR/report.html from DIR/summary.json");
+  report_cmd->add_option("dir", report_dir, "Output folder of a run")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run_cmd) return riprap::app::run_command(run);
+    if (*check_cmd) return riprap::app::check_command(check_scene, check_overrides);
+    if (*report_cmd) return riprap::app::report_command(report_dir);
+  } catch (const riprap::InputError& e) {
+    std::fprintf(stderr, "riprap: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "riprap: internal failure: %s\n", e.what());
+    return 1;
+  }
+  return 1;
 }

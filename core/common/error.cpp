@@ -6,7 +6,9 @@
 
 namespace riprap {
 
-double sphere_diameter(double volume) { return std::cbrt(6.0 * volume / kPi); }
+double sphere_diameter(double volume) {
+  return std::cbrt(6.0 * volume / kPi);
+}
 
 InputError::InputError(std::string pointer, std::string value, std::string allowed)
     : std::runtime_error(pointer + ": " + value + " is not allowed; " + allowed),

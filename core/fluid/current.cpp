@@ -38,8 +38,9 @@ double Current::table_speed(double z) const {
   const auto& t = spec_.table;
   if (z <= t.front().first) return t.front().second;
   if (z >= t.back().first) return t.back().second;
-  auto it = std::upper_bound(t.begin(), t.end(), z,
-                             [](double v, const std::pair<double, double>& p) { return v < p.first; });
+  auto it =
+      std::upper_bound(t.begin(), t.end(), z,
+                       [](double v, const std::pair<double, double>& p) { return v < p.first; });
   const auto& hi = *it;
   const auto& lo = *(it - 1);
   const double s = (z - lo.first) / (hi.first - lo.first);

@@ -21,13 +21,13 @@ enum class ProfileKind { uniform, log, power, table };
 
 struct CurrentSpec {
   ProfileKind profile = ProfileKind::uniform;
-  double mean_speed = 0.0;     ///< depth-averaged speed U [m/s]
-  bool mean_speed_given = true;  ///< false: a table is used as measured
-  double direction_deg = 0.0;  ///< 0 = +x, 90 = +y
-  double bed_roughness = 0.1;  ///< Nikuradse k_s [m] (log)
-  double exponent = 7.0;       ///< n of u ~ z^(1/n) (power)
+  double mean_speed = 0.0;                       ///< depth-averaged speed U [m/s]
+  bool mean_speed_given = true;                  ///< false: a table is used as measured
+  double direction_deg = 0.0;                    ///< 0 = +x, 90 = +y
+  double bed_roughness = 0.1;                    ///< Nikuradse k_s [m] (log)
+  double exponent = 7.0;                         ///< n of u ~ z^(1/n) (power)
   std::vector<std::pair<double, double>> table;  ///< [z, u] pairs, z ascending [m, m/s]
-  double ramp_time = 0.0;      ///< [s]; 0 = steady
+  double ramp_time = 0.0;                        ///< [s]; 0 = steady
 };
 
 class Current {

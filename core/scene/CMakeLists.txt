@@ -1,1 +1,5 @@
-# filled in by the foundation work
+# Scene: JSON -> typed structs, validation, presets, model tables. JSON stops here.
+add_library(riprap_scene STATIC json_reader.cpp load.cpp overrides.cpp sections.cpp release.cpp
+                                presets.cpp models.cpp)
+target_link_libraries(riprap_scene PUBLIC riprap_coupling nlohmann_json::nlohmann_json
+                      PRIVATE riprap_warnings fmt::fmt)

@@ -1,0 +1,188 @@
+#include "coupling/one_way.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace riprap::coupling {
+namespace {
+
+struct StepEnd {
+  Vec3 x, v;
+};
+
+// Classical RK4 for the second-order system x' = v, v' = a(x, v, t).
+StepEnd rk4(const OneWayModel& m, const StoneBody& b, bool sub, const Vec3& x, const Vec3& v,
+            double t, double h) {
+  const Vec3 a1 = stone_acceleration(m, b, sub, x, v, t);
+  const Vec3 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
+  const Vec3 a2 = stone_acceleration(m, b, sub, x2, v2, t + 0.5 * h);
+  const Vec3 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
+  const Vec3 a3 = stone_acceleration(m, b, sub, x3, v3, t + 0.5 * h);
+  const Vec3 x4 = x + h * v3, v4 = v + h * a3;
+  const Vec3 a4 = stone_acceleration(m, b, sub, x4, v4, t + h);
+  return {x + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
+          v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)};
+}
+
+// Cubic Hermite position on the step, s in [0, 1].
+Vec3 hermite(const Vec3& x0, const Vec3& v0, const Vec3& x1, const Vec3& v1, double h, double s) {
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * x0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * x1 +
+         (s3 - s2) * h * v1;
+}
+
+enum class Event { none, surface, bed, exit };
+
+// Earliest s in (0, 1] where one of the event functions g(x) (positive before the event) drops
+// to zero along the Hermite interpolant; bisection to 1e-12 of the step.
+template <class G>
+double first_root(const G& g, const Vec3& x0, const Vec3& v0, const Vec3& x1, const Vec3& v1,
+                  double h) {
+  if (g(x0) <= 0.0 || g(x1) > 0.0) return 2.0;
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 45; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (g(hermite(x0, v0, x1, v1, h, mid)) > 0.0 ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+void check_finite(const StepEnd& e, std::int64_t id, double t) {
+  if (!e.x.allFinite() || !e.v.allFinite()) {
+    throw NumericalError("nan", "stone " + std::to_string(id),
+                         "non-finite position or velocity at t = " + std::to_string(t) + " s");
+  }
+}
+
+void start_stone(const OneWayModel& m, const Vec3& x, StoneTrack& tr) {
+  tr.status = StoneStatus::moving;
+  tr.release_point = x;
+  tr.submerged = m.water.present && x.z() < m.water.depth;
+  // Released under water (or in a dry run): the water-entry point is the release point.
+  if (tr.submerged || !m.water.present) {
+    tr.entered = true;
+    tr.entry_time = tr.release_time;
+    tr.entry_point = x;
+  }
+}
+
+}  // namespace
+
+Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
+                        const Vec3& v, double t) {
+  if (!submerged) return m.gravity;
+  const double vol = sphere_volume(b.diameter);
+  const double rho = m.water.density;
+  const Vec3 ur = m.current.velocity(x, t) - v;
+  const double beta = drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0});
+  const Vec3 dudt = m.current.acceleration(x, t);
+  const double m_eff = b.mass + m.added_mass * rho * vol;
+  return ((b.mass - rho * vol) * m.gravity + beta * ur + (1.0 + m.added_mass) * rho * vol * dudt) /
+         m_eff;
+}
+
+double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
+                       const Vec3& v, double t) {
+  if (!submerged) return std::numeric_limits<double>::infinity();
+  const double rho = m.water.density;
+  const double slip = (m.current.velocity(x, t) - v).norm();
+  const double beta = drag_beta(m.drag, {b.diameter, slip, rho, m.water.viscosity, 1.0});
+  return (b.mass + m.added_mass * rho * sphere_volume(b.diameter)) / beta;
+}
+
+double terminal_speed(const OneWayModel& m, const StoneBody& b) {
+  const double rho = m.water.density;
+  const double weight = (b.mass - rho * sphere_volume(b.diameter)) * m.gravity.norm();
+  auto excess = [&](double w) {
+    return drag_beta(m.drag, {b.diameter, w, rho, m.water.viscosity, 1.0}) * w - weight;
+  };
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; excess(hi) < 0.0; ++it) {
+    if (it > 200) throw NumericalError("terminal_speed", "drag law", "no terminal speed found");
+    lo = hi;
+    hi *= 2.0;
+  }
+  for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, double t0, double t1,
+                   Vec3& x, Vec3& v, StoneTrack& tr) {
+  if (tr.status == StoneStatus::pending) {
+    if (tr.release_time >= t1) return;
+    start_stone(m, x, tr);
+  }
+  if (tr.status != StoneStatus::moving) return;
+  double t = std::max(t0, tr.release_time);
+  const double r = 0.5 * b.diameter;
+  const double depth = m.water.depth;
+  const auto g_surface = [&](const Vec3& p) { return p.z() - depth; };
+  const auto g_bed = [&](const Vec3& p) { return p.z() - r - m.bed_z; };
+  const auto g_exit = [&](const Vec3& p) {
+    return std::min(std::min(p.x() - m.domain.x0, m.domain.x1 - p.x()),
+                    std::min(p.y() - m.domain.y0, m.domain.y1 - p.y()));
+  };
+  while (t < t1 && tr.status == StoneStatus::moving) {
+    const double tau = relaxation_time(m, b, tr.submerged, x, v, t);
+    double h = std::min({m.relaxation_fraction * tau, m.max_step, t1 - t});
+    if (!(h > 1e-12 * std::max(1.0, t))) {
+      throw NumericalError(
+          "time step", "stone " + std::to_string(id),
+          "step collapsed to " + std::to_string(h) + " s at t = " + std::to_string(t) + " s");
+    }
+    StepEnd e = rk4(m, b, tr.submerged, x, v, t, h);
+    check_finite(e, id, t);
+    ++tr.steps;
+    double s_best = 2.0;
+    Event ev = Event::none;
+    const auto consider = [&](double s, Event kind) {
+      if (s < s_best) {
+        s_best = s;
+        ev = kind;
+      }
+    };
+    if (m.water.present && !tr.submerged)
+      consider(first_root(g_surface, x, v, e.x, e.v, h), Event::surface);
+    consider(first_root(g_bed, x, v, e.x, e.v, h), Event::bed);
+    consider(first_root(g_exit, x, v, e.x, e.v, h), Event::exit);
+    if (ev != Event::none && s_best < 1.0) {
+      h *= s_best;  // redo the step so that it ends on the event
+      e = rk4(m, b, tr.submerged, x, v, t, h);
+      check_finite(e, id, t);
+      ++tr.steps;
+    }
+    t += h;
+    x = e.x;
+    v = e.v;
+    switch (ev) {
+      case Event::none:
+        break;
+      case Event::surface:
+        tr.submerged = tr.entered = true;
+        tr.entry_time = t;
+        tr.entry_point = x;
+        break;
+      case Event::bed:
+        tr.status = StoneStatus::landed;
+        tr.landing_time = tr.rest_time = t;
+        tr.landing_point = x;
+        tr.landing_velocity = v;
+        v.setZero();  // bed model "stop": no contact mechanics yet
+        break;
+      case Event::exit:
+        tr.status = StoneStatus::exited;
+        tr.exit_time = t;
+        tr.exit_point = x;
+        break;
+    }
+  }
+}
+
+}  // namespace riprap::coupling

@@ -1,0 +1,95 @@
+#pragma once
+// One-way coupling: stones as point particles in a prescribed current (no grid). Each stone obeys
+// the Maxey-Riley equation without the Basset history term, with the added-mass force in the
+// Auton, Hunt & Prud'homme (1988) form:
+//   (m + C_a rho V) dv/dt = (m - rho V) g + beta (u - v) + (1 + C_a) rho V Du/Dt        (1)
+// m stone mass, V its volume, rho the water density (0 above the surface: air drag is below 0.1 %
+// of the weight for stones over a few metres of fall and is neglected), beta the implicit drag
+// coefficient of the chosen law at the current slip, u the current at the stone's centre and
+// Du/Dt its material derivative (zero for a steady current; the profiles are functions of z).
+// Buoyancy switches on when the centre crosses the surface; the step is cut exactly there.
+//
+// Integration: classical 4th-order Runge-Kutta per stone with its own step
+//   h = min(f tau_p, h_max),  tau_p = (m + C_a rho V) / beta      (drag relaxation time)
+// (f = relaxation_fraction). Stones do not interact here, so each advances independently
+// (per-particle steps, OpenMP over stones). Events inside a step (water entry, first bed contact,
+// leaving the domain) are located on the cubic Hermite interpolant of the step's end states and
+// the step is redone to land exactly on the event, so event times do not depend on the step grid.
+// First bed contact: the lowest point of the sphere reaches the bed plane (centre at z = r over a
+// flat bed). Without contact mechanics the stone stops there (bed model "stop").
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "coupling/drag_laws.hpp"
+#include "fluid/current.hpp"
+
+namespace riprap::coupling {
+
+struct WaterProps {
+  bool present = true;
+  double density = 1000.0;    ///< [kg/m^3]
+  double viscosity = 1.0e-6;  ///< kinematic [m^2/s]
+  double depth = 15.0;        ///< surface at z = depth [m]
+};
+
+struct Box2 {
+  double x0 = -1e30, x1 = 1e30, y0 = -1e30, y1 = 1e30;  ///< horizontal extent [m]
+  bool contains(const Vec3& p) const {
+    return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1;
+  }
+};
+
+struct OneWayModel {
+  Vec3 gravity{0.0, 0.0, -9.81};
+  WaterProps water;
+  fluid::Current current;
+  DragLaw drag = SchillerNaumann{};
+  double added_mass = 0.5;            ///< C_a
+  double relaxation_fraction = 0.05;  ///< f in h = f tau_p
+  double max_step = 0.05;             ///< h_max [s]
+  Box2 domain;
+  double bed_z = 0.0;  ///< flat bed plane [m]
+};
+
+enum class StoneStatus : std::uint8_t { pending, moving, landed, exited };
+
+/// Per-stone events, in the conventions of SPEC.md.
+struct StoneTrack {
+  StoneStatus status = StoneStatus::pending;
+  double release_time = 0.0;
+  Vec3 release_point = Vec3::Zero();
+  bool submerged = false;  ///< centre below the surface (always true when released under water)
+  bool entered = false;    ///< has a water-entry point
+  double entry_time = 0.0;
+  Vec3 entry_point = Vec3::Zero();
+  double landing_time = 0.0;
+  Vec3 landing_point = Vec3::Zero();
+  Vec3 landing_velocity = Vec3::Zero();
+  double rest_time = 0.0;
+  double exit_time = 0.0;
+  Vec3 exit_point = Vec3::Zero();
+  std::int64_t steps = 0;
+};
+
+struct StoneBody {
+  double diameter;  ///< [m]
+  double mass;      ///< [kg]
+};
+
+/// Right-hand side of (1): acceleration of a stone at state (x, v), time t.
+Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
+                        const Vec3& v, double t);
+/// Drag relaxation time tau_p of (1) at state (x, v) [s]; +inf in air.
+double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
+                       const Vec3& v, double t);
+/// Terminal settling speed in still water from (1) at steady state, solved by bisection on the
+/// drag law (not by time stepping) [m/s].
+double terminal_speed(const OneWayModel& m, const StoneBody& b);
+
+/// Advances one stone from t0 to t1 (or to its landing or exit, whichever first). x, v are
+/// updated; track records events. Throws NumericalError on NaN or a collapsing step.
+void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, double t0, double t1,
+                   Vec3& x, Vec3& v, StoneTrack& track);
+
+}  // namespace riprap::coupling

@@ -1,0 +1,205 @@
+#include "io/summary.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "common/error.hpp"
+#include "common/stats.hpp"
+
+namespace riprap::io {
+
+namespace {
+
+OrderedJson vec(const Vec3& v) {
+  return OrderedJson::array({v.x(), v.y(), v.z()});
+}
+
+OrderedJson stats_json(const Stats& s) {
+  if (s.count() == 0) return nullptr;
+  return OrderedJson{{"mean", s.mean()}, {"std", s.stddev()}, {"min", s.min()}, {"max", s.max()}};
+}
+
+const char* status_name(coupling::StoneStatus st) {
+  switch (st) {
+    case coupling::StoneStatus::pending:
+      return "pending";
+    case coupling::StoneStatus::moving:
+      return "in_flight";
+    case coupling::StoneStatus::landed:
+      return "landed";
+    case coupling::StoneStatus::exited:
+      return "exited";
+  }
+  return "unknown";
+}
+
+struct ClassAcc {
+  double diameter = 0.0, density = 0.0, mass = 0.0, w_s = 0.0, w_ref = 0.0;
+  std::size_t count = 0, landed = 0, exited = 0;
+  Stats drift_x, drift, settling, rest;
+};
+
+OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, ClassAcc& acc) {
+  const auto& p = sim.particles();
+  const auto& tr = sim.tracks()[i];
+  OrderedJson s;
+  s["id"] = p.id[i];
+  s["class"] = p.cls[i];
+  s["diameter"] = 2.0 * p.radius[i];
+  s["mass"] = p.mass[i];
+  s["density"] = p.mass[i] / sphere_volume(2.0 * p.radius[i]);
+  s["status"] = status_name(tr.status);
+  s["release_time"] = tr.release_time;
+  s["release_point"] = vec(tr.release_point);
+  s["water_entry_time"] = tr.entered ? OrderedJson(tr.entry_time) : OrderedJson(nullptr);
+  s["water_entry_point"] = tr.entered ? vec(tr.entry_point) : OrderedJson(nullptr);
+  const bool landed = tr.status == coupling::StoneStatus::landed;
+  s["landing_time"] = landed ? OrderedJson(tr.landing_time) : OrderedJson(nullptr);
+  s["landing_point"] = landed ? vec(tr.landing_point) : OrderedJson(nullptr);
+  if (landed && tr.entered) {
+    const Vec3 d = tr.landing_point - tr.entry_point;
+    const double settling = tr.landing_time - tr.entry_time;
+    const double rest = tr.rest_time - tr.entry_time;
+    s["settling_time"] = settling;
+    s["rest_time"] = rest;
+    s["drift_x"] = d.x();
+    s["drift"] = std::hypot(d.x(), d.y());
+    acc.drift_x.add(d.x());
+    acc.drift.add(std::hypot(d.x(), d.y()));
+    acc.settling.add(settling);
+    acc.rest.add(rest);
+  } else {
+    for (const char* k : {"settling_time", "rest_time", "drift_x", "drift"}) s[k] = nullptr;
+  }
+  const bool exited = tr.status == coupling::StoneStatus::exited;
+  s["exit_time"] = exited ? OrderedJson(tr.exit_time) : OrderedJson(nullptr);
+  s["exit_point"] = exited ? vec(tr.exit_point) : OrderedJson(nullptr);
+  s["final_position"] = vec(p.x[i]);
+  s["final_velocity"] = vec(p.v[i]);
+  s["final_angular_velocity"] = vec(p.omega[i]);
+  s["terminal_speed"] =
+      sim.model().water.present ? OrderedJson(sim.terminal_speeds()[i]) : OrderedJson(nullptr);
+  acc.count += 1;
+  acc.landed += landed;
+  acc.exited += exited;
+  return s;
+}
+
+OrderedJson class_json(int cls, const ClassAcc& a) {
+  OrderedJson c;
+  c["class"] = cls;
+  c["diameter"] = a.diameter;
+  c["density"] = a.density;
+  c["mass"] = a.mass;
+  c["count"] = a.count;
+  c["landed"] = a.landed;
+  c["exited"] = a.exited;
+  c["terminal_speed"] = a.w_s > 0.0 ? OrderedJson(a.w_s) : OrderedJson(nullptr);
+  c["terminal_speed_schiller_naumann"] =
+      a.w_ref > 0.0 ? OrderedJson(a.w_ref) : OrderedJson(nullptr);
+  c["drift_x"] = stats_json(a.drift_x);
+  c["drift"] = stats_json(a.drift);
+  c["settling_time"] = stats_json(a.settling);
+  c["rest_time"] = stats_json(a.rest);
+  return c;
+}
+
+OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+  OrderedJson s;
+  s["name"] = sc.name;
+  s["description"] = sc.description;
+  s["seed"] = sc.seed;
+  s["water"] = sc.water.present ? OrderedJson{{"depth", sc.water.depth},
+                                              {"density", sc.water.density},
+                                              {"kinematic_viscosity", sc.water.viscosity}}
+                                : OrderedJson(nullptr);
+  const char* profiles[] = {"uniform", "log", "power", "table"};
+  s["current"] = {{"profile", profiles[static_cast<int>(sc.current.profile)]},
+                  {"depth_mean_speed", sc.water.present ? sim.model().current.depth_mean() : 0.0},
+                  {"direction_deg", sc.current.direction_deg}};
+  s["drag"] = std::string(coupling::drag_name(sc.fluid.drag));
+  s["drag_reference"] = std::string(coupling::drag_reference(sc.fluid.drag));
+  s["added_mass"] = sc.fluid.added_mass;
+  const char* presets[] = {"point", "bag", "explicit"};
+  s["release"] = {{"preset", presets[static_cast<int>(sc.release.preset)]},
+                  {"position", vec(sc.release.position)}};
+  s["domain"] = {{"x", {sc.domain.x0, sc.domain.x1}}, {"y", {sc.domain.y0, sc.domain.y1}}};
+  return s;
+}
+
+}  // namespace
+
+OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulation& sim,
+                         const RunFacts& facts) {
+  const auto& p = sim.particles();
+  std::map<int, ClassAcc> classes;
+  OrderedJson stones = OrderedJson::array();
+  coupling::OneWayModel reference = sim.model();
+  reference.drag = coupling::SchillerNaumann{};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ClassAcc& acc = classes[p.cls[i]];
+    if (acc.count == 0) {
+      acc.diameter = 2.0 * p.radius[i];
+      acc.mass = p.mass[i];
+      acc.density = p.mass[i] / sphere_volume(acc.diameter);
+      if (sim.model().water.present) {
+        acc.w_s = sim.terminal_speeds()[i];
+        acc.w_ref = coupling::terminal_speed(reference, {acc.diameter, acc.mass});
+      }
+    }
+    stones.push_back(stone_json(sim, i, acc));
+  }
+  std::size_t landed = 0, exited = 0;
+  OrderedJson cls = OrderedJson::array();
+  for (const auto& [k, a] : classes) {
+    cls.push_back(class_json(k, a));
+    landed += a.landed;
+    exited += a.exited;
+  }
+  OrderedJson run;
+  run["version"] = RIPRAP_VERSION;
+  run["fidelity"] = {{"coupling", facts.fidelity.coupling},
+                     {"contacts", facts.fidelity.contacts},
+                     {"reason", facts.fidelity.reason},
+                     {"group_size", facts.fidelity.group_size},
+                     {"fallout_height", facts.fidelity.fallout_height},
+                     {"cloud_effects_ignored", facts.fidelity.cloud_effects_ignored}};
+  run["time_stepping"] = {{"integrator", "rk4, per-stone step from the drag relaxation time"},
+                          {"relaxation_fraction", sc.time.relaxation_fraction},
+                          {"max_step", sc.time.max_step}};
+  run["steps"] = sim.steps();
+  run["frames"] = sim.frames().size();
+  run["simulated_time"] = sim.time();
+  run["end"] = sc.time.auto_end ? "auto" : "fixed";
+  run["stones"] = p.size();
+  run["landed"] = landed;
+  run["exited"] = exited;
+  run["in_flight"] = p.size() - landed - exited;
+  run["warnings"] = facts.warnings;
+
+  OrderedJson out;
+  out["riprap"] = {{"version", RIPRAP_VERSION}, {"summary_schema", 1}};
+  out["scene"] = scene_json(sc, sim);
+  out["run"] = run;
+  out["classes"] = cls;
+  out["stones"] = stones;
+  out["wall_time"] = {{"total_s", facts.wall.total},
+                      {"simulation_s", facts.wall.simulation},
+                      {"output_s", facts.wall.output}};
+  return out;
+}
+
+void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("write failed: " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace riprap::io

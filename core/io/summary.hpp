@@ -1,0 +1,38 @@
+#pragma once
+// summary.json: the output contract of SPEC.md ("Outputs"). Per stone (id, class, diameter,
+// mass, release, water entry, landing, settling and rest time, drift x and horizontal magnitude,
+// status, final state), per class aggregates, run facts. Every wall-clock figure lives in the
+// single top-level object "wall_time", so two runs of one scene and seed are byte-identical
+// everywhere else. Values that do not exist (landing of an exited stone) are null, never NaN.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "coupling/fidelity.hpp"
+#include "coupling/simulation.hpp"
+#include "scene/scene.hpp"
+
+namespace riprap::io {
+
+using OrderedJson = nlohmann::ordered_json;
+
+struct WallTimes {
+  double total = 0.0, simulation = 0.0, output = 0.0;  ///< [s]
+};
+
+struct RunFacts {
+  coupling::FidelityChoice fidelity;
+  std::vector<std::string> warnings;
+  WallTimes wall;
+};
+
+OrderedJson make_summary(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
+                         const RunFacts& facts);
+
+/// Writes text to path through a temporary file in the same folder and a rename, so a reader
+/// never sees a half-written file.
+void write_text_atomic(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace riprap::io

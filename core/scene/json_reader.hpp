@@ -1,0 +1,82 @@
+#pragma once
+// Reading one JSON object of a scene with every mistake named (STYLE.md section 2.3-2.4): the
+// object's keys are checked against the allowed list up front (unknown key -> error with the
+// nearest valid name), and every getter checks type and range and reports the JSON pointer, the
+// value and what is allowed. Only scene/ includes nlohmann-json.
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/vec3.hpp"
+
+namespace riprap::scene {
+
+using Json = nlohmann::json;
+
+/// Allowed range of a number. Describes itself for error messages.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+  const char* unit = "";
+  static Range positive(const char* unit = "") { return {0.0, kInf, true, false, unit}; }
+  static Range non_negative(const char* unit = "") { return {0.0, kInf, false, false, unit}; }
+  static Range closed(double a, double b, const char* unit = "") {
+    return {a, b, false, false, unit};
+  }
+  static Range any(const char* unit = "") { return {-kInf, kInf, false, false, unit}; }
+  bool contains(double x) const;
+  std::string describe() const;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+};
+
+/// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b);
+/// The nearest of `options` to `word`, or "" when none is close.
+std::string nearest(const std::string& word, const std::vector<std::string>& options);
+/// JSON pointer of child `key` under `parent` ("/a" + "b" -> "/a/b").
+std::string child_pointer(const std::string& parent, const std::string& key);
+/// Short rendering of a value for messages (strings quoted, long values cut).
+std::string render(const Json& v);
+
+class ObjectReader {
+ public:
+  /// Checks that `j` is an object with only `allowed` keys. `pointer` locates j in the scene.
+  ObjectReader(const Json& j, std::string pointer, std::vector<std::string> allowed);
+
+  bool has(const std::string& key) const;
+  /// Present and not null.
+  bool given(const std::string& key) const;
+  const Json& at(const std::string& key) const { return j_.at(key); }
+  std::string ptr(const std::string& key) const { return child_pointer(pointer_, key); }
+  const std::string& pointer() const { return pointer_; }
+
+  double number(const std::string& key, double fallback, const Range& range) const;
+  double number(const std::string& key, const Range& range) const;  ///< required
+  int integer(const std::string& key, int fallback, int lo, int hi) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& options) const;
+  Vec3 vec3(const std::string& key, const Vec3& fallback) const;
+  Vec3 vec3(const std::string& key) const;  ///< required
+  /// [lo, hi] pair with lo < hi.
+  std::pair<double, double> interval(const std::string& key,
+                                     std::pair<double, double> fallback) const;
+  /// Throws the "missing key" error.
+  [[noreturn]] void missing(const std::string& key) const;
+
+ private:
+  const Json& j_;
+  std::string pointer_;
+  std::vector<std::string> allowed_;
+};
+
+/// Number at pointer with range check (for values that are not object members).
+double read_number(const Json& v, const std::string& pointer, const Range& range);
+Vec3 read_vec3(const Json& v, const std::string& pointer);
+
+}  // namespace riprap::scene

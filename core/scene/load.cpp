@@ -1,0 +1,136 @@
+// Scene file -> Scene structs, with every key checked (SPEC.md "Scene file: the core keys").
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+#include "scene/json_reader.hpp"
+#include "scene/overrides.hpp"
+#include "scene/scene.hpp"
+#include "scene/sections.hpp"
+
+namespace riprap::scene {
+
+namespace {
+
+void read_top(const ObjectReader& r, Scene& s) {
+  s.name = r.text("name", s.name);
+  s.description = r.text("description", "");
+  if (r.given("seed")) {
+    const Json& v = r.at("seed");
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0) {
+      throw InputError(r.ptr("seed"), render(v), "a non-negative integer");
+    }
+    s.seed = v.get<std::uint64_t>();
+  }
+  s.gravity = r.vec3("gravity", s.gravity);
+  if (!s.gravity.allFinite()) throw InputError(r.ptr("gravity"), "non-finite", "finite numbers");
+}
+
+void read_water(const ObjectReader& top, Scene& s) {
+  if (!top.has("water")) top.missing("water");
+  if (top.at("water").is_null()) {
+    s.water.present = false;
+    return;
+  }
+  const ObjectReader r(top.at("water"), top.ptr("water"),
+                       {"depth", "density", "kinematic_viscosity"});
+  s.water.depth = r.number("depth", Range::positive("m"));
+  s.water.density = r.number("density", 1000.0, Range::positive("kg/m^3"));
+  s.water.viscosity = r.number("kinematic_viscosity", 1.0e-6, Range::positive("m^2/s"));
+}
+
+void read_fluid(const ObjectReader& top, Scene& s) {
+  if (!top.given("fluid")) return;
+  const ObjectReader r(top.at("fluid"), top.ptr("fluid"), {"coupling", "drag", "added_mass"});
+  const std::string c = r.choice("coupling", "auto", {"auto", "one_way", "two_way"});
+  if (c == "two_way") {
+    throw InputError(r.ptr("coupling"), "\"two_way\"",
+                     "\"auto\" or \"one_way\" in this version: the two-way CFD-DEM run loop is not "
+                     "available yet (the grid solver is being built)");
+  }
+  s.fluid.coupling =
+      c == "one_way" ? coupling::CouplingRequest::one_way : coupling::CouplingRequest::automatic;
+  const std::string drag = r.choice("drag", "schiller_naumann", coupling::drag_names());
+  coupling::make_drag_law(drag, s.stones.sphericity, s.fluid.drag);
+  s.fluid.added_mass = r.number("added_mass", 0.5, Range::closed(0.0, 2.0));
+}
+
+void read_time(const ObjectReader& top, Scene& s) {
+  if (!top.given("time")) return;
+  const ObjectReader r(top.at("time"), top.ptr("time"), {"end", "relaxation_fraction", "max_step"});
+  if (r.given("end")) {
+    const Json& v = r.at("end");
+    if (v.is_string() && v.get<std::string>() == "auto") {
+      s.time.auto_end = true;
+    } else if (v.is_number()) {
+      s.time.end = read_number(v, r.ptr("end"), Range{0.0, 1e6, true, false, "s"});
+      s.time.auto_end = false;
+    } else {
+      throw InputError(r.ptr("end"), render(v), "\"auto\" or a number of seconds in (0, 1e6]");
+    }
+  }
+  s.time.relaxation_fraction =
+      r.number("relaxation_fraction", s.time.relaxation_fraction, Range{0.0, 0.5, true, false, ""});
+  s.time.max_step = r.number("max_step", s.time.max_step, Range{0.0, 1.0, true, false, "s"});
+}
+
+void read_output(const ObjectReader& top, Scene& s) {
+  if (!top.given("output")) return;
+  const ObjectReader r(top.at("output"), top.ptr("output"),
+                       {"frames_per_second", "vtk", "hdf5", "report"});
+  s.output.frames_per_second = r.number("frames_per_second", s.output.frames_per_second,
+                                        Range{0.0, 1000.0, true, false, "1/s"});
+  s.output.vtk = r.boolean("vtk", s.output.vtk);
+  s.output.hdf5 = r.boolean("hdf5", s.output.hdf5);
+  s.output.report = r.boolean("report", s.output.report);
+}
+
+Scene parse(const Json& j) {
+  const ObjectReader top(
+      j, "",
+      {"name", "description", "seed", "gravity", "water", "current", "domain", "bed", "material",
+       "stones", "release", "fluid", "time", "output", "check"});
+  Scene s;
+  read_top(top, s);
+  read_water(top, s);
+  read_stones(top, s);  // before fluid: shape-aware drag laws take the sphericity
+  read_current(top, s);
+  read_fluid(top, s);
+  read_bed(top, s);
+  read_material(top, s);
+  read_time(top, s);
+  read_output(top, s);
+  read_release(top, s);  // needs stones and water
+  read_domain(top, s);   // default extent follows the release point
+  cross_check(top, s);
+  s.resolved_json = j.dump(2);
+  return s;
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::vector<std::string>& overrides) {
+  Json j;
+  try {
+    j = Json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+  } catch (const Json::parse_error& e) {
+    throw InputError("/", fmt::format("invalid JSON (byte {})", e.byte),
+                     std::string("well-formed JSON with optional // comments: ") + e.what());
+  }
+  for (const auto& o : overrides) apply_override(j, o);
+  return parse(j);
+}
+
+Scene load_scene_file(const std::filesystem::path& path,
+                      const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError("/", path.string(), "a readable scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_scene_text(ss.str(), overrides);
+}
+
+}  // namespace riprap::scene

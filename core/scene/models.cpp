@@ -1,0 +1,29 @@
+// Scene -> the models and controls the run loop takes.
+#include "scene/scene.hpp"
+
+namespace riprap::scene {
+
+coupling::OneWayModel make_one_way_model(const Scene& s) {
+  coupling::OneWayModel m;
+  m.gravity = s.gravity;
+  m.water = s.water;
+  m.current = s.water.present ? fluid::Current(s.current, s.water.depth)
+                              : fluid::Current(fluid::CurrentSpec{}, 1.0);
+  m.drag = s.fluid.drag;
+  m.added_mass = s.fluid.added_mass;
+  m.relaxation_fraction = s.time.relaxation_fraction;
+  m.max_step = s.time.max_step;
+  m.domain = s.domain;
+  m.bed_z = 0.0;
+  return m;
+}
+
+coupling::RunControls make_run_controls(const Scene& s) {
+  coupling::RunControls rc;
+  rc.auto_end = s.time.auto_end;
+  rc.end_time = s.time.end;
+  rc.frame_interval = 1.0 / s.output.frames_per_second;
+  return rc;
+}
+
+}  // namespace riprap::scene

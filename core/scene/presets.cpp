@@ -1,0 +1,159 @@
+// Release presets: a few engineering numbers -> initial stones (SPEC.md "Throw presets").
+//  point    stones leave one point one after another (a chute or a stone-by-stone throw). The
+//           default interval lets each stone clear 1.5 of the largest diameter before the next
+//           follows (s = v0 t + g' t^2 / 2 with the submerged gravity g' = g (1 - rho_w/rho_s)).
+//  bag      a net bag: every stone at once, packed without overlap in a sphere whose size gives
+//           the requested solid fraction (random sequential addition, largest first; RSA jams
+//           near 0.38 in a sphere, hence solid_fraction <= 0.4).
+//  explicit each stone as listed.
+// Stone ids run 0..N-1 in gradation-class order, whatever the release order.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+#include "common/rng.hpp"
+#include "scene/scene.hpp"
+
+namespace riprap::scene {
+
+namespace {
+
+std::vector<coupling::StoneInit> stones_by_class(const Scene& s) {
+  std::vector<coupling::StoneInit> out;
+  for (std::size_t c = 0; c < s.stones.classes.size(); ++c) {
+    const auto& g = s.stones.classes[c];
+    for (int k = 0; k < g.count; ++k) {
+      coupling::StoneInit st;
+      st.id = static_cast<std::int64_t>(out.size());
+      st.cls = static_cast<int>(c);
+      st.diameter = g.diameter;
+      st.density = g.density;
+      st.position = s.release.position;
+      st.velocity = s.release.velocity;
+      st.release_time = s.release.start_time;
+      out.push_back(st);
+    }
+  }
+  return out;
+}
+
+double default_interval(const Scene& s, const std::vector<coupling::StoneInit>& st) {
+  if (st.size() < 2) return 0.0;
+  double d_max = 0.0, rho_min = 1e300;
+  for (const auto& x : st) {
+    d_max = std::max(d_max, x.diameter);
+    rho_min = std::min(rho_min, x.density);
+  }
+  const double g = s.gravity.norm() * (s.water.present ? 1.0 - s.water.density / rho_min : 1.0);
+  const double v = std::max(0.0, -s.release.velocity.z());
+  return (-v + std::sqrt(v * v + 2.0 * g * 1.5 * d_max)) / g;
+}
+
+void release_point(const Scene& s, std::vector<coupling::StoneInit>& st) {
+  std::vector<std::size_t> order(st.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (s.release.order == ReleaseOrder::random) {
+    Rng rng(s.seed, "release.order");
+    for (std::size_t i = order.size(); i > 1; --i) {  // Fisher-Yates
+      const auto j = static_cast<std::size_t>(rng.uniform() * static_cast<double>(i));
+      std::swap(order[i - 1], order[std::min(j, i - 1)]);
+    }
+  } else {
+    const bool coarse = s.release.order == ReleaseOrder::coarse_first;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return coarse ? st[a].diameter > st[b].diameter : st[a].diameter < st[b].diameter;
+    });
+  }
+  const double dt = s.release.interval >= 0.0 ? s.release.interval : default_interval(s, st);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    st[order[k]].release_time = s.release.start_time + static_cast<double>(k) * dt;
+  }
+}
+
+// Random sequential addition in a sphere of radius R around the centre; cell list of size d_max
+// so each trial checks only the 27 neighbouring cells.
+bool try_pack(std::vector<coupling::StoneInit>& st, const std::vector<std::size_t>& order,
+              const Vec3& centre, double R, double d_max, Rng& rng) {
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  const auto key = [&](int i, int j, int k) {
+    return (static_cast<std::int64_t>(i) * 4096 + j) * 4096 + k;
+  };
+  const auto cell = [&](double v) { return static_cast<int>(std::floor(v / d_max)) + 2048; };
+  for (std::size_t idx : order) {
+    auto& s = st[idx];
+    const double r = 0.5 * s.diameter, reach = R - r;
+    bool placed = false;
+    for (int attempt = 0; attempt < 3000 && !placed && reach > 0.0; ++attempt) {
+      const Vec3 off(rng.uniform(-reach, reach), rng.uniform(-reach, reach),
+                     rng.uniform(-reach, reach));
+      if (off.squaredNorm() > reach * reach) continue;
+      const Vec3 local = off + Vec3::Constant(R);
+      const int ci = cell(local.x()), cj = cell(local.y()), ck = cell(local.z());
+      bool clear = true;
+      for (int a = -1; a <= 1 && clear; ++a)
+        for (int b = -1; b <= 1 && clear; ++b)
+          for (int c = -1; c <= 1 && clear; ++c) {
+            const auto it = cells.find(key(ci + a, cj + b, ck + c));
+            if (it == cells.end()) continue;
+            for (std::size_t o : it->second) {
+              const double gap = (st[o].position - centre - off).norm() - r - 0.5 * st[o].diameter;
+              if (gap < 1e-6 * d_max) {
+                clear = false;
+                break;
+              }
+            }
+          }
+      if (!clear) continue;
+      s.position = centre + off;
+      cells[key(ci, cj, ck)].push_back(idx);
+      placed = true;
+    }
+    if (!placed) return false;
+  }
+  return true;
+}
+
+void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
+  double volume = 0.0, d_max = 0.0;
+  for (const auto& x : st) {
+    volume += sphere_volume(x.diameter);
+    d_max = std::max(d_max, x.diameter);
+  }
+  std::vector<std::size_t> order(st.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return st[a].diameter > st[b].diameter; });
+  double R =
+      std::max(std::cbrt(3.0 * volume / (4.0 * kPi * s.release.solid_fraction)), 0.5 * d_max);
+  Rng rng(s.seed, "release.bag");
+  int tries = 0;
+  while (!try_pack(st, order, s.release.position, R, d_max, rng)) {
+    if (++tries > 60)
+      throw InputError("/release/solid_fraction", fmt::format("{:g}", s.release.solid_fraction),
+                       "a looser packing: the stones could not be placed without overlap");
+    R *= 1.03;  // jammed: loosen the bag a little and repack
+  }
+  if (s.release.position.z() - R <= 0.0) {
+    throw InputError(
+        "/release/position", fmt::format("z = {:g} m", s.release.position.z()),
+        fmt::format("a bag centre higher than its packed radius {:.3g} m above the bed", R));
+  }
+}
+
+}  // namespace
+
+std::vector<coupling::StoneInit> make_stones(const Scene& s) {
+  if (s.release.preset == Preset::explicit_list) return s.release.stones;
+  std::vector<coupling::StoneInit> st = stones_by_class(s);
+  if (s.release.preset == Preset::point) {
+    release_point(s, st);
+  } else {
+    release_bag(s, st);
+  }
+  return st;
+}
+
+}  // namespace riprap::scene

@@ -1,0 +1,104 @@
+#pragma once
+// A scene as typed structs: what the physics receives instead of JSON (STYLE.md section 1).
+// Keys, meanings and defaults: SPEC.md "Scene file: the core keys" and docs/scene.md.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "coupling/drag_laws.hpp"
+#include "coupling/fidelity.hpp"
+#include "coupling/one_way.hpp"
+#include "coupling/simulation.hpp"
+#include "fluid/current.hpp"
+
+namespace riprap::scene {
+
+struct GradationClass {
+  double diameter = 0.0;  ///< volume-equivalent diameter [m]
+  int count = 0;          ///< stones in the class
+  double density = 0.0;   ///< [kg/m^3]
+};
+
+struct StonesSpec {
+  double density = 2650.0;              ///< default stone density [kg/m^3]
+  double sphericity = 1.0;              ///< Wadell sphericity, for shape-aware drag laws
+  std::vector<GradationClass> classes;  ///< empty for an explicit release
+};
+
+enum class Preset { point, bag, explicit_list };
+enum class ReleaseOrder { random, coarse_first, fine_first };
+
+struct ReleaseSpec {
+  Preset preset = Preset::point;
+  Vec3 position = Vec3::Zero();  ///< release point (point) or cluster centre (bag) [m]
+  Vec3 velocity = Vec3::Zero();  ///< initial velocity of every stone [m/s]
+  double start_time = 0.0;       ///< first release [s]
+  // point: stones leave the point one after another
+  double interval = 0.0;  ///< [s] between releases
+  ReleaseOrder order = ReleaseOrder::random;
+  // bag: a packed cluster, all at once
+  double solid_fraction = 0.35;  ///< of the random loose packing in the bag
+  // explicit: each stone given
+  std::vector<coupling::StoneInit> stones;
+};
+
+struct MaterialSpec {
+  double youngs_modulus = 5.0e10;  ///< [Pa]
+  double poisson_ratio = 0.45;
+  double restitution = 0.3;
+  double friction = 0.5;
+  double rolling_friction = 0.1;
+};
+
+struct FluidSpec {
+  coupling::CouplingRequest coupling = coupling::CouplingRequest::automatic;
+  coupling::DragLaw drag = coupling::SchillerNaumann{};
+  double added_mass = 0.5;  ///< C_a
+};
+
+struct TimeSpec {
+  bool auto_end = true;
+  double end = 0.0;                   ///< [s] when !auto_end
+  double relaxation_fraction = 0.05;  ///< one-way step = fraction x drag relaxation time
+  double max_step = 0.05;             ///< [s]
+};
+
+struct OutputSpec {
+  double frames_per_second = 20.0;
+  bool vtk = true, hdf5 = true, report = true;
+};
+
+struct Scene {
+  std::string name = "riprap scene";
+  std::string description;
+  std::uint64_t seed = 1;
+  Vec3 gravity{0.0, 0.0, -9.81};
+  coupling::WaterProps water;
+  fluid::CurrentSpec current;
+  coupling::Box2 domain;
+  double bed_slope_deg = 0.0;
+  MaterialSpec material;
+  StonesSpec stones;
+  ReleaseSpec release;
+  FluidSpec fluid;
+  TimeSpec time;
+  OutputSpec output;
+  std::string resolved_json;  ///< the scene as run (overrides applied, comments stripped)
+};
+
+/// Reads a scene file (// and /* */ comments allowed), applies "key.path=value" overrides, and
+/// validates everything. Throws InputError naming the JSON pointer, the value and what is allowed.
+Scene load_scene_file(const std::filesystem::path& path,
+                      const std::vector<std::string>& overrides = {});
+/// Same, from text.
+Scene load_scene_text(const std::string& text, const std::vector<std::string>& overrides = {});
+
+/// Initial stones of the scene's release preset (ids 0..N-1 in class order).
+std::vector<coupling::StoneInit> make_stones(const Scene& s);
+/// The one-way model and run controls of the scene.
+coupling::OneWayModel make_one_way_model(const Scene& s);
+coupling::RunControls make_run_controls(const Scene& s);
+
+}  // namespace riprap::scene

@@ -1,0 +1,165 @@
+#include "render/report.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <kainjow/mustache.hpp>
+
+namespace riprap::render {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Data = kainjow::mustache::data;
+
+std::string num(const Json& v, int digits) {
+  if (!v.is_number()) return "–";
+  return fmt::format("{:.{}f}", v.get<double>(), digits);
+}
+
+std::string stat(const Json& s, const char* field, int digits) {
+  return s.is_object() ? num(s.at(field), digits) : "–";
+}
+
+std::string point(const Json& p) {
+  if (!p.is_array()) return "–";
+  return fmt::format("({:.2f}, {:.2f}, {:.2f})", p[0].get<double>(), p[1].get<double>(),
+                     p[2].get<double>());
+}
+
+// k of L = k V H / W^(1/6) implied by the class's mean drift (W in kg, V in m/s, H in m).
+std::string implied_k(const Json& cls, double speed, double depth) {
+  if (!cls["drift_x"].is_object() || speed <= 0.0 || depth <= 0.0) return "–";
+  const double w = cls["mass"].get<double>();
+  return fmt::format(
+      "{:.2f}", cls["drift_x"]["mean"].get<double>() * std::pow(w, 1.0 / 6.0) / (speed * depth));
+}
+
+Data class_rows(const Json& s, double speed, double depth) {
+  Data rows{Data::type::list};
+  for (const auto& c : s["classes"]) {
+    Data row;
+    row.set("class", std::to_string(c["class"].get<int>()));
+    row.set("diameter", num(c["diameter"], 3));
+    row.set("mass", num(c["mass"], 2));
+    row.set("count", std::to_string(c["count"].get<long>()));
+    row.set("landed", std::to_string(c["landed"].get<long>()));
+    row.set("drift_x_mean", stat(c["drift_x"], "mean", 2));
+    row.set("drift_x_std", stat(c["drift_x"], "std", 2));
+    row.set("drift_x_min", stat(c["drift_x"], "min", 2));
+    row.set("drift_x_max", stat(c["drift_x"], "max", 2));
+    row.set("drift_mean", stat(c["drift"], "mean", 2));
+    row.set("settling",
+            c["settling_time"].is_object()
+                ? fmt::format("{:.2f} ± {:.2f}", c["settling_time"]["mean"].get<double>(),
+                              c["settling_time"]["std"].get<double>())
+                : "–");
+    row.set("w_s", num(c["terminal_speed"], 3));
+    row.set("w_sn", num(c["terminal_speed_schiller_naumann"], 3));
+    row.set("k", implied_k(c, speed, depth));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+Data exited_rows(const Json& s) {
+  Data rows{Data::type::list};
+  for (const auto& st : s["stones"]) {
+    if (st["status"] != "exited") continue;
+    Data row;
+    row.set("id", std::to_string(st["id"].get<long>()));
+    row.set("class", std::to_string(st["class"].get<int>()));
+    row.set("diameter", num(st["diameter"], 3));
+    row.set("time", num(st["exit_time"], 2));
+    row.set("point", point(st["exit_point"]));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void scene_facts(const Json& s, Data& d, double& speed, double& depth) {
+  const Json& sc = s["scene"];
+  d.set("scene_name", sc["name"].get<std::string>());
+  d.set("scene_description", sc["description"].get<std::string>());
+  d.set("seed", std::to_string(sc["seed"].get<std::uint64_t>()));
+  const Json& rel = sc["release"];
+  d.set("release", fmt::format("preset \"{}\" at {} m", rel["preset"].get<std::string>(),
+                               point(rel["position"])));
+  depth = sc["water"].is_object() ? sc["water"]["depth"].get<double>() : 0.0;
+  speed = sc["current"]["depth_mean_speed"].get<double>();
+  d.set("water", sc["water"].is_object()
+                     ? fmt::format("depth {:.2f} m, density {:.0f} kg/m³, ν = {:.3g} m²/s", depth,
+                                   sc["water"]["density"].get<double>(),
+                                   sc["water"]["kinematic_viscosity"].get<double>())
+                     : "none (dry run)");
+  d.set("current", fmt::format("{} profile, depth-mean speed {:.2f} m/s toward {:.0f}° (0° = +x)",
+                               sc["current"]["profile"].get<std::string>(), speed,
+                               sc["current"]["direction_deg"].get<double>()));
+  d.set("drag", sc["drag"].get<std::string>());
+  d.set("drag_reference", sc["drag_reference"].get<std::string>());
+  d.set("added_mass", fmt::format("{:g}", sc["added_mass"].get<double>()));
+}
+
+void run_facts(const Json& s, Data& d) {
+  const Json& run = s["run"];
+  d.set("version", s["riprap"]["version"].get<std::string>());
+  d.set("coupling", run["fidelity"]["coupling"].get<std::string>());
+  d.set("fidelity_reason", run["fidelity"]["reason"].get<std::string>());
+  d.set("contacts", run["fidelity"]["contacts"].get<std::string>());
+  d.set("time_stepping",
+        fmt::format("{}; step fraction {:g} of the relaxation time, at most {:g} s",
+                    run["time_stepping"]["integrator"].get<std::string>(),
+                    run["time_stepping"]["relaxation_fraction"].get<double>(),
+                    run["time_stepping"]["max_step"].get<double>()));
+  d.set("steps", std::to_string(run["steps"].get<long>()));
+  d.set("simulated_time", num(run["simulated_time"], 2));
+  d.set("wall_total", num(s["wall_time"]["total_s"], 3));
+  const long n = run["stones"].get<long>(), landed = run["landed"].get<long>();
+  const long exited = run["exited"].get<long>(), in_flight = run["in_flight"].get<long>();
+  d.set("stone_count", std::to_string(n));
+  d.set("landed", std::to_string(landed));
+  d.set("exited", exited > 0 ? Data(std::to_string(exited)) : Data(false));
+  d.set("in_flight", in_flight > 0 ? Data(std::to_string(in_flight)) : Data(false));
+  d.set("has_exited", exited > 0);
+  Data warnings{Data::type::list};
+  for (const auto& w : run["warnings"]) {
+    Data item;
+    item.set("text", w.get<std::string>());
+    warnings.push_back(item);
+  }
+  d.set("has_warnings", !run["warnings"].empty());
+  d.set("warnings", warnings);
+}
+
+}  // namespace
+
+std::string render_report(const Json& s, const std::string& tmpl) {
+  kainjow::mustache::mustache m{tmpl};
+  if (!m.is_valid()) throw std::runtime_error("report template: " + m.error_message());
+  Data d;
+  double speed = 0.0, depth = 0.0;
+  try {
+    scene_facts(s, d, speed, depth);
+    run_facts(s, d);
+    d.set("classes", class_rows(s, speed, depth));
+    d.set("exited_stones", exited_rows(s));
+    double total = 0.0;
+    for (const auto& st : s["stones"]) total += st["mass"].get<double>();
+    d.set("total_mass_t", fmt::format("{:.2f}", total / 1000.0));
+    d.set("class_count", std::to_string(s["classes"].size()));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("summary.json lacks a field the report needs: ") +
+                             e.what());
+  }
+  d.set("empirical_note",
+        speed > 0.0 ? "The empirical formula fits single stones in practice; a k far from 0.74-0.9 "
+                      "points at the drag law (C_D) or at the current profile rather than at the "
+                      "formula."
+                    : "No current: the empirical drift formula does not apply.");
+  std::string html = m.render(d);
+  if (!m.is_valid()) throw std::runtime_error("report rendering: " + m.error_message());
+  return html;
+}
+
+}  // namespace riprap::render
