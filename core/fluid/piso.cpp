@@ -1,0 +1,250 @@
+// PISO step of the volume-averaged equations; numbers (1)-(2) are the equations and 1.-5. the
+// steps listed in piso.hpp.
+#include "fluid/piso.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.hpp"
+#include "common/timer.hpp"
+#include "fluid/momentum.hpp"
+
+namespace riprap::fluid {
+namespace {
+
+std::string cell_name(int i, int j, int k) {
+  return "cell (" + std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) + ")";
+}
+
+void check_spec(const FluidSpec& s) {
+  if (!(s.kinematic_viscosity >= 0.0))
+    throw InputError("/water/kinematic_viscosity", std::to_string(s.kinematic_viscosity), ">= 0");
+  if (!(s.density > 0.0)) throw InputError("/water/density", std::to_string(s.density), "> 0");
+  if (s.piso_correctors < 1 || s.piso_correctors > 4)
+    throw InputError("/fluid/piso_correctors", std::to_string(s.piso_correctors), "1 to 4");
+  if (s.time.fixed_dt < 0.0)
+    throw InputError("/fluid/time/fixed_dt", std::to_string(s.time.fixed_dt), ">= 0");
+  if (s.time.fixed_dt == 0.0 && !(s.time.cfl_target > 0.0 && s.time.cfl_target <= s.time.cfl_max))
+    throw InputError("/fluid/time/cfl_target", std::to_string(s.time.cfl_target),
+                     "in (0, cfl_max]");
+  if (!(s.pressure.tolerance > 0.0))
+    throw InputError("/fluid/pressure/tolerance", std::to_string(s.pressure.tolerance), "> 0");
+}
+
+}  // namespace
+
+FluidSolver::FluidSolver(const FluidSpec& spec)
+    : spec_(spec), grid_((check_spec(spec), spec.grid)) {
+  const Current current(spec.current, grid_.n[2] * grid_.h[2]);
+  bc_ = Boundaries(grid_, spec.boundary, current);
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t m = grid_.lattice(c).padded_size();
+    for (auto* v : {&f_.u[c], &f_.flux[c], &f_.hbya[c], &f_.rau[c], &f_.eps_f[c], &f_.eps_f_old[c],
+                    &f_.k_f[c], &f_.src_f[c]})
+      v->assign(m, 0.0);
+    f_.eps_f[c].assign(m, 1.0);
+    f_.eps_f_old[c].assign(m, 1.0);
+    mom_[c].resize(grid_.lattice(c));
+  }
+  const Box cells = grid_.cells();
+  f_.p.assign(cells.padded_size(), 0.0);
+  f_.alpha.assign(cells.padded_size(), 1.0);
+  f_.alpha_old = f_.alpha;
+  f_.nu_eff.assign(cells.padded_size(), spec.kinematic_viscosity);
+  enu_ = f_.nu_eff;
+  for (auto* v : {&k_cell_, &us_cell_[0], &us_cell_[1], &us_cell_[2], &fb_cell_[0], &fb_cell_[1],
+                  &fb_cell_[2]})
+    v->assign(cells.padded_size(), 0.0);
+  peqn_.resize(cells);
+  psolver_ = PressureSolver(cells, spec.pressure);
+  pwork_.assign(cells.padded_size(), 0.0);
+  const std::size_t n = grid_.cell_count();
+  sources_.alpha.assign(n, 1.0);
+  sources_.k_exchange.assign(n, 0.0);
+  sources_.u_solid.assign(n, Vec3::Zero());
+  sources_.body_force.assign(n, Vec3::Zero());
+  apply_boundaries(0.0);
+}
+
+void FluidSolver::apply_boundaries(double t) {
+  for (int c = 0; c < 3; ++c) {
+    bc_.set_normal_nodes(c, f_.u[c], t);
+    bc_.fill_velocity_ghosts(c, f_.u[c], t);
+  }
+  bc_.fill_pressure_ghosts(f_.p);
+}
+
+// Step 1 (sources): copy the coupling fields to padded cells, check alpha, average to faces.
+void FluidSolver::load_sources() {
+  const Box cells = grid_.cells();
+  if (sources_.alpha.size() != grid_.cell_count() ||
+      sources_.k_exchange.size() != grid_.cell_count() ||
+      sources_.u_solid.size() != grid_.cell_count() ||
+      sources_.body_force.size() != grid_.cell_count())
+    throw NumericalError("coupling sources", "FluidSolver::sources()", "arrays resized");
+  f_.alpha_old = f_.alpha;
+  double amin = 2.0, amax = -1.0;
+  for (int k = 0; k < grid_.n[2]; ++k)
+    for (int j = 0; j < grid_.n[1]; ++j)
+      for (int i = 0; i < grid_.n[0]; ++i) {
+        const std::size_t s = grid_.cell_index(i, j, k);
+        const std::ptrdiff_t q = cells.id(i, j, k);
+        const double a = sources_.alpha[s];
+        if (!(a > 0.0 && a <= 1.0))
+          throw NumericalError("fluid fraction", cell_name(i, j, k),
+                               "alpha_f = " + std::to_string(a) + " outside (0, 1]");
+        const double kx = sources_.k_exchange[s];
+        if (!(kx >= 0.0 && std::isfinite(kx)))
+          throw NumericalError("exchange coefficient", cell_name(i, j, k),
+                               "K_sl/rho = " + std::to_string(kx));
+        f_.alpha[q] = a, k_cell_[q] = kx;
+        amin = std::min(amin, a), amax = std::max(amax, a);
+        for (int c = 0; c < 3; ++c) {
+          us_cell_[c][q] = sources_.u_solid[s][c];
+          fb_cell_[c][q] = sources_.body_force[s][c];
+        }
+      }
+  if (first_step_) f_.alpha_old = f_.alpha;
+  for (auto* v : {&f_.alpha, &f_.alpha_old, &k_cell_, &us_cell_[0], &us_cell_[1], &us_cell_[2],
+                  &fb_cell_[0], &fb_cell_[1], &fb_cell_[2]})
+    bc_.fill_cell_ghosts(*v);
+  for (int c = 0; c < 3; ++c) {
+    const Box L = grid_.lattice(c);
+    const std::ptrdiff_t sc = cells.stride(c);
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int k = 0; k < L.n[2]; ++k)
+      for (int j = 0; j < L.n[1]; ++j)
+        for (int i = 0; i < L.n[0]; ++i) {
+          const std::ptrdiff_t q = L.id(i, j, k), a = cells.id(i, j, k), b = a - sc;
+          f_.eps_f[c][q] = 0.5 * (f_.alpha[a] + f_.alpha[b]);
+          f_.eps_f_old[c][q] = 0.5 * (f_.alpha_old[a] + f_.alpha_old[b]);
+          const double kf = 0.5 * (k_cell_[a] + k_cell_[b]);
+          f_.k_f[c][q] = kf;
+          f_.src_f[c][q] = 0.5 * (k_cell_[a] * us_cell_[c][a] + k_cell_[b] * us_cell_[c][b]) +
+                           0.5 * (fb_cell_[c][a] + fb_cell_[c][b]);
+        }
+  }
+  transpose_term_ = spec_.eddy_viscosity != EddyViscosity::none || amax - amin > 1e-12;
+  first_step_ = false;
+}
+
+double FluidSolver::cfl(double dt, std::array<int, 3>* where) const {
+  const Box cells = grid_.cells();
+  double best = 0.0;
+  for (int k = 0; k < grid_.n[2]; ++k)
+    for (int j = 0; j < grid_.n[1]; ++j)
+      for (int i = 0; i < grid_.n[0]; ++i) {
+        double s = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          const Box L = grid_.lattice(c);
+          const std::ptrdiff_t q = L.id(i, j, k);
+          s += std::max(std::abs(f_.u[c][q]), std::abs(f_.u[c][q + L.stride(c)])) / grid_.h[c];
+        }
+        if (!(s <= best)) {  // also catches NaN
+          best = s;
+          if (where) *where = {i, j, k};
+          if (!std::isfinite(s)) return s;
+        }
+      }
+  (void)cells;
+  return best * dt;
+}
+
+double FluidSolver::next_dt() const {
+  if (spec_.time.fixed_dt > 0.0) return spec_.time.fixed_dt;
+  const double rate = cfl(1.0, nullptr);
+  double dt = rate > 0.0 ? spec_.time.cfl_target / rate : spec_.time.dt_max;
+  if (last_dt_ > 0.0) dt = std::min(dt, last_dt_ * spec_.time.dt_growth);
+  return std::min(dt, spec_.time.dt_max);
+}
+
+StepStats FluidSolver::step(double dt) {
+  StepStats st;
+  {
+    ScopedTimer total(st.t_total);
+    if (!(dt > 0.0)) dt = next_dt();
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      throw NumericalError("time step", "fluid", "dt = " + std::to_string(dt));
+    const double t_new = time_ + dt;
+    // 1. sources, boundary values at t + dt, eddy viscosity, fluxes F = eps_old u^n
+    load_sources();
+    apply_boundaries(t_new);
+    update_eddy_viscosity();
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t q = 0; q < f_.u[c].size(); ++q)
+        f_.flux[c][q] = f_.eps_f_old[c][q] * f_.u[c][q];
+    // 2.-3. momentum matrices and predictor
+    {
+      ScopedTimer tm(st.t_momentum);
+      momentum_predictor(dt, t_new, st);
+    }
+    // 4. PISO correctors
+    {
+      ScopedTimer tp(st.t_pressure);
+      for (int n = 0; n < spec_.piso_correctors; ++n)
+        piso_corrector(n + 1 == spec_.piso_correctors, n, dt, st);
+    }
+    for (int c = 0; c < 3; ++c) bc_.fill_velocity_ghosts(c, f_.u[c], t_new);
+    bc_.fill_pressure_ghosts(f_.p);
+    time_ = t_new;
+    last_dt_ = dt;
+    st.dt = dt;
+    st.time = time_;
+    // 5. guards
+    check_guards(dt, st);
+  }
+  return st;
+}
+
+// Steps 2-3: assemble eq. (1) per component, then a_P u = H(u) - c grad p^n by RB-GS sweeps.
+void FluidSolver::momentum_predictor(double dt, double t_new, StepStats& st) {
+  const MomentumInputs in{grid_, bc_, f_, enu_, dt, t_new, spec_.convection, transpose_term_};
+  for (int c = 0; c < 3; ++c) assemble_momentum(c, in, mom_[c]);
+  for (int c = 0; c < 3; ++c) {
+    add_pressure_gradient(c, -1.0);
+    double res = 0.0;
+    st.momentum_sweeps += solve_gauss_seidel(mom_[c], f_.u[c], spec_.momentum_tolerance,
+                                             spec_.momentum_max_sweeps, res);
+    add_pressure_gradient(c, 1.0);
+  }
+}
+
+// b += sign * c_f * dp/dx_c at the interior nodes of lattice c (c_f = eps_f for model A).
+void FluidSolver::add_pressure_gradient(int c, double sign) {
+  const Box L = grid_.lattice(c), cells = grid_.cells();
+  const std::ptrdiff_t sc = cells.stride(c);
+  const double ih = 1.0 / grid_.h[c];
+  const bool model_a = spec_.model == CouplingModel::A;
+  Stencil7& a = mom_[c];
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < L.n[2]; ++k)
+    for (int j = 0; j < L.n[1]; ++j)
+      for (int i = 0; i < L.n[0]; ++i) {
+        const std::array<int, 3> n{i, j, k};
+        if (n[c] == 0 || n[c] == grid_.n[c]) continue;
+        const std::ptrdiff_t q = L.id(i, j, k), pc = cells.id(i, j, k);
+        const double cf = model_a ? f_.eps_f[c][q] : 1.0;
+        a.b[q] += sign * cf * (f_.p[pc] - f_.p[pc - sc]) * ih;
+      }
+}
+
+// Step 4: one PISO corrector (Issa 1986, eqs. 14-16 in the incompressible form).
+void FluidSolver::piso_corrector(bool final_corrector, int n, double dt, StepStats& st) {
+  compute_hbya();
+  assemble_pressure(dt);
+  const Box cells = grid_.cells();
+  std::fill(pwork_.begin(), pwork_.end(), 0.0);
+  for (int k = 0; k < grid_.n[2]; ++k)
+    for (int j = 0; j < grid_.n[1]; ++j)
+      for (int i = 0; i < grid_.n[0]; ++i) pwork_[cells.id(i, j, k)] = f_.p[cells.id(i, j, k)];
+  const SolveReport rep = psolver_.solve(peqn_, pwork_, !bc_.has_outlet(), final_corrector);
+  st.pressure[std::size_t(n)] = rep;
+  st.pressure_iterations += rep.iterations;
+  for (int k = 0; k < grid_.n[2]; ++k)
+    for (int j = 0; j < grid_.n[1]; ++j)
+      for (int i = 0; i < grid_.n[0]; ++i) f_.p[cells.id(i, j, k)] = pwork_[cells.id(i, j, k)];
+  correct_velocity();
+}
+
+}  // namespace riprap::fluid

@@ -1,0 +1,269 @@
+#include "fluid/pressure_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.hpp"
+
+namespace riprap::fluid {
+namespace {
+
+double dot(const Box& bx, const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) s += a[c] * b[c];
+    }
+  }
+  return s;
+}
+
+double sum_abs(const Box& bx, const std::vector<double>& a) {
+  double s = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) s += std::abs(a[c]);
+    }
+  }
+  return s;
+}
+
+void matvec(const Stencil7& a, const std::vector<double>& x, std::vector<double>& y) {
+  const Box& bx = a.box;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) y[c] = a.apply(x, c);
+    }
+  }
+}
+
+// y = x + beta * y on real nodes (CG direction update); axpy: y += alpha * x.
+void xpby(const Box& bx, const std::vector<double>& x, double beta, std::vector<double>& y) {
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) y[c] = x[c] + beta * y[c];
+    }
+  }
+}
+
+void axpy(const Box& bx, double alpha, const std::vector<double>& x, std::vector<double>& y) {
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) y[c] += alpha * x[c];
+    }
+  }
+}
+
+// Fine index range [lo, hi] of coarse index I along a direction.
+inline void agg_range(int I, bool coarsened, int n_fine, int& lo, int& hi) {
+  lo = coarsened ? 2 * I : I;
+  hi = coarsened ? std::min(2 * I + 1, n_fine - 1) : I;
+}
+
+}  // namespace
+
+void remove_mean(const Box& bx, std::vector<double>& v) {
+  double s = 0.0;
+  for (int k = 0; k < bx.n[2]; ++k)
+    for (int j = 0; j < bx.n[1]; ++j)
+      for (int i = 0; i < bx.n[0]; ++i) s += v[bx.id(i, j, k)];
+  const double m = s / double(bx.real_size());
+  for (int k = 0; k < bx.n[2]; ++k)
+    for (int j = 0; j < bx.n[1]; ++j)
+      for (int i = 0; i < bx.n[0]; ++i) v[bx.id(i, j, k)] -= m;
+}
+
+PressureSolver::PressureSolver(const Box& cells, const PressureSolverSpec& spec) : spec_(spec) {
+  Box b = cells;
+  levels_.emplace_back();
+  levels_.back().a.box = b;
+  while (b.real_size() > 64) {
+    Level lv;
+    bool any = false;
+    for (int d = 0; d < 3; ++d) {
+      lv.coarsened[d] = b.n[d] > 1;
+      if (lv.coarsened[d]) {
+        b.n[d] = (b.n[d] + 1) / 2;
+        any = true;
+      }
+    }
+    if (!any) break;
+    lv.a.resize(b);
+    levels_.push_back(std::move(lv));
+  }
+  for (auto& lv : levels_) {
+    const std::size_t m = lv.a.box.padded_size();
+    lv.x.assign(m, 0.0);
+    lv.r.assign(m, 0.0);
+    lv.rhs.assign(m, 0.0);
+  }
+  const std::size_t m = cells.padded_size();
+  r_.assign(m, 0.0);
+  z_.assign(m, 0.0);
+  p_.assign(m, 0.0);
+  q_.assign(m, 0.0);
+}
+
+void PressureSolver::build_coarse(std::size_t l) {
+  const Stencil7& f = op(l - 1);
+  Stencil7& c = levels_[l].a;
+  const auto& co = levels_[l].coarsened;
+  const Box& cb = c.box;
+  const Box& fb = f.box;
+  // Galerkin face sums rescaled by h_fine / h_coarse (1/2 along coarsened directions).
+  const double rx = co[0] ? 0.5 : 1.0, ry = co[1] ? 0.5 : 1.0, rz = co[2] ? 0.5 : 1.0;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int K = 0; K < cb.n[2]; ++K) {
+    for (int J = 0; J < cb.n[1]; ++J) {
+      for (int I = 0; I < cb.n[0]; ++I) {
+        int i0, i1, j0, j1, k0, k1;
+        agg_range(I, co[0], fb.n[0], i0, i1);
+        agg_range(J, co[1], fb.n[1], j0, j1);
+        agg_range(K, co[2], fb.n[2], k0, k1);
+        double w = 0, e = 0, s = 0, n = 0, b = 0, t = 0, excess = 0;
+        for (int k = k0; k <= k1; ++k)
+          for (int j = j0; j <= j1; ++j) {
+            w += f.aw[fb.id(i0, j, k)];
+            e += f.ae[fb.id(i1, j, k)];
+          }
+        for (int k = k0; k <= k1; ++k)
+          for (int i = i0; i <= i1; ++i) {
+            s += f.as[fb.id(i, j0, k)];
+            n += f.an[fb.id(i, j1, k)];
+          }
+        for (int j = j0; j <= j1; ++j)
+          for (int i = i0; i <= i1; ++i) {
+            b += f.ab[fb.id(i, j, k0)];
+            t += f.at[fb.id(i, j, k1)];
+          }
+        for (int k = k0; k <= k1; ++k)
+          for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) {
+              const std::ptrdiff_t q = fb.id(i, j, k);
+              excess += f.ap[q] - (f.aw[q] + f.ae[q] + f.as[q] + f.an[q] + f.ab[q] + f.at[q]);
+            }
+        const std::ptrdiff_t q = cb.id(I, J, K);
+        c.aw[q] = rx * w, c.ae[q] = rx * e, c.as[q] = ry * s, c.an[q] = ry * n;
+        c.ab[q] = rz * b, c.at[q] = rz * t;
+        c.ap[q] = c.aw[q] + c.ae[q] + c.as[q] + c.an[q] + c.ab[q] + c.at[q] + excess;
+      }
+    }
+  }
+}
+
+void PressureSolver::coarsest_solve(Level& lv, const std::vector<double>& rhs,
+                                    std::vector<double>& x) {
+  const Stencil7& a = op(std::size_t(&lv - levels_.data()));
+  const Box& bx = a.box;
+  std::vector<double> r = rhs, p(bx.padded_size(), 0.0), q(bx.padded_size(), 0.0);
+  if (singular_) remove_mean(bx, r);
+  std::fill(x.begin(), x.end(), 0.0);
+  p = r;
+  double rr = dot(bx, r, r);
+  const double stop = 1e-24 * std::max(rr, 1e-300);
+  for (int it = 0; it < 4 * int(bx.real_size()) + 20 && rr > stop; ++it) {
+    matvec(a, p, q);
+    const double pq = dot(bx, p, q);
+    if (!(pq > 0.0)) break;
+    const double alpha = rr / pq;
+    axpy(bx, alpha, p, x);
+    axpy(bx, -alpha, q, r);
+    const double rr_new = dot(bx, r, r);
+    xpby(bx, r, rr_new / rr, p);
+    rr = rr_new;
+  }
+  if (singular_) remove_mean(bx, x);
+}
+
+void PressureSolver::vcycle(std::size_t l, const std::vector<double>& rhs, std::vector<double>& x) {
+  Level& lv = levels_[l];
+  if (l + 1 == levels_.size()) {
+    coarsest_solve(lv, rhs, x);
+    return;
+  }
+  const Stencil7& a = op(l);
+  std::fill(x.begin(), x.end(), 0.0);
+  for (int s = 0; s < spec_.pre_sweeps; ++s) rb_gauss_seidel(a, x, &rhs, false);
+  residual(a, x, rhs, lv.r);
+  Level& cl = levels_[l + 1];
+  const Box& fb = a.box;
+  const Box& cb = cl.a.box;
+  const auto& co = cl.coarsened;
+  std::fill(cl.rhs.begin(), cl.rhs.end(), 0.0);
+  for (int k = 0; k < fb.n[2]; ++k)
+    for (int j = 0; j < fb.n[1]; ++j)
+      for (int i = 0; i < fb.n[0]; ++i)
+        cl.rhs[cb.id(co[0] ? i / 2 : i, co[1] ? j / 2 : j, co[2] ? k / 2 : k)] +=
+            lv.r[fb.id(i, j, k)];
+  vcycle(l + 1, cl.rhs, cl.x);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int k = 0; k < fb.n[2]; ++k)
+    for (int j = 0; j < fb.n[1]; ++j)
+      for (int i = 0; i < fb.n[0]; ++i)
+        x[fb.id(i, j, k)] += cl.x[cb.id(co[0] ? i / 2 : i, co[1] ? j / 2 : j, co[2] ? k / 2 : k)];
+  for (int s = 0; s < spec_.post_sweeps; ++s) rb_gauss_seidel(a, x, &rhs, true);
+}
+
+SolveReport PressureSolver::solve(const Stencil7& a, std::vector<double>& x, bool singular,
+                                  bool final_corrector) {
+  fine_ = &a;
+  singular_ = singular;
+  for (std::size_t l = 1; l < levels_.size(); ++l) build_coarse(l);
+  const Box& bx = a.box;
+  residual(a, x, a.b, r_);
+  if (singular) remove_mean(bx, r_);
+  const double nf = norm_factor(a, x);
+  SolveReport rep;
+  rep.initial_residual = sum_abs(bx, r_) / nf;
+  const double target = final_corrector || spec_.rel_tol <= 0.0
+                            ? spec_.tolerance
+                            : std::max(spec_.tolerance, spec_.rel_tol * rep.initial_residual);
+  double res = rep.initial_residual;
+  double rz = 0.0;
+  while (res > target) {
+    if (rep.iterations >= spec_.max_iterations)
+      throw NumericalError("pressure solver", "pressure equation",
+                           "no convergence in " + std::to_string(rep.iterations) +
+                               " iterations, normalised residual " + std::to_string(res));
+    ++rep.iterations;
+    vcycle(0, r_, z_);
+    if (spec_.method == PressureMethod::multigrid) {
+      axpy(bx, 1.0, z_, x);
+      residual(a, x, a.b, r_);
+      if (singular) remove_mean(bx, r_);
+    } else {
+      const double rz_new = dot(bx, r_, z_);
+      if (rep.iterations == 1) {
+        p_ = z_;
+      } else {
+        xpby(bx, z_, rz_new / rz, p_);
+      }
+      rz = rz_new;
+      matvec(a, p_, q_);
+      const double pq = dot(bx, p_, q_);
+      if (!(pq > 0.0)) break;  // exact solution reached (p = 0) or loss of definiteness
+      const double alpha = rz / pq;
+      axpy(bx, alpha, p_, x);
+      axpy(bx, -alpha, q_, r_);
+    }
+    res = sum_abs(bx, r_) / nf;
+    if (!std::isfinite(res))
+      throw NumericalError("pressure solver", "pressure equation", "residual is not finite");
+  }
+  if (singular) remove_mean(bx, x);
+  rep.final_residual = res;
+  return rep;
+}
+
+}  // namespace riprap::fluid
