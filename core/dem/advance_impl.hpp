@@ -11,12 +11,16 @@ namespace riprap::dem::detail {
 [[noreturn]] void substep_error(const Particles& p, std::size_t i, double n, double limit);
 
 /// Velocity half-kick with semi-implicit drag (see dem/advance.hpp).
-inline void half_kick(Particles& p, std::size_t i, const Vec3& fc, const Vec3& tc,
-                      const ParticleLoad& l, double hh) {
-  const double me = p.mass[i] + l.added_mass;
-  p.v[i] = (me * p.v[i] + hh * (fc + l.force + l.drag_coeff * l.fluid_velocity)) /
-           (me + hh * l.drag_coeff);
-  p.omega[i] += (hh / p.inertia[i]) * (tc + l.torque);
+inline void half_kick(Particles& p, const DemState& st, std::size_t i, const Vec3& fc,
+                      const Vec3& tc, const ParticleLoad& l, double hh) {
+  if (l.drag_coeff == 0.0 && l.added_mass == 0.0) {
+    p.v[i] += (hh * st.inv_mass[i]) * (fc + l.force);
+  } else {
+    const double me = p.mass[i] + l.added_mass;
+    p.v[i] = (me * p.v[i] + hh * (fc + l.force + l.drag_coeff * l.fluid_velocity)) *
+             (1.0 / (me + hh * l.drag_coeff));
+  }
+  p.omega[i] += (hh * st.inv_inertia[i]) * (tc + l.torque);
 }
 
 /// Drift of position and orientation (q' = 1/2 (0, w) q, renormalised: second order with the
@@ -24,10 +28,11 @@ inline void half_kick(Particles& p, std::size_t i, const Vec3& fc, const Vec3& t
 inline void drift(Particles& p, std::size_t i, double h) {
   p.x[i] += h * p.v[i];
   const Vec3& w = p.omega[i];
+  if (w.x() == 0.0 && w.y() == 0.0 && w.z() == 0.0) return;
   Quat& q = p.q[i];
   const Quat dq(0.0, w.x(), w.y(), w.z());
   q.coeffs() += (0.5 * h) * (dq * q).coeffs();
-  q.normalize();
+  q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm());
 }
 
 template <class Loads>
@@ -70,14 +75,16 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
   for (auto i : st.members) check_slack |= std::isfinite(st.slack[i]);
   for (std::int64_t k = 0; k < n; ++k) {
     const double t = t0 + static_cast<double>(k + 1) * h;
+    double moved2 = 0.0;  // largest squared displacement since the last list build
     for (auto i : st.members) {
-      half_kick(p, i, st.force[i], st.torque[i], st.load[i], hh);
+      half_kick(p, st, i, st.force[i], st.torque[i], st.load[i], hh);
       drift(p, i, h);
+      moved2 = std::max(moved2, (p.x[i] - st.pairs.x_build[i]).squaredNorm());
     }
     if (check_slack)
       for (auto i : st.members)
         if ((p.x[i] - x0[i]).squaredNorm() > st.slack[i] * st.slack[i]) return false;
-    if (st.pairs.needs_rebuild(p, st.members)) {
+    if (moved2 > 0.25 * m.skin * m.skin) {
       st.pairs.rebuild(p, st.members, m.r_max, st.grid);
       ++s.rebuilds;
     }
@@ -85,7 +92,7 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
     s.max_contacts = std::max(s.max_contacts, st.contacts);
     for (auto i : st.members) {
       eval_load(st, p, i, t, loads);
-      half_kick(p, i, st.force[i], st.torque[i], st.load[i], hh);
+      half_kick(p, st, i, st.force[i], st.torque[i], st.load[i], hh);
       check_finite(p, i);
     }
   }
@@ -104,6 +111,7 @@ bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, d
   st.torque[i].setZero();
   st.touching[i] = 0;
   st.wall_history[i].fill(ContactHistory{});
+  st.wall_touch[i] = 0;
   const ParticleLoad& l0 = st.load[i];
   double nd = 1.0;
   if (l0.drag_coeff > 0.0) {
@@ -116,11 +124,11 @@ bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, d
   const double h = dt_outer / nd, hh = 0.5 * h;
   const Vec3 x0 = p.x[i], zero = Vec3::Zero();
   for (std::int64_t k = 0; k < n; ++k) {
-    half_kick(p, i, zero, zero, st.load[i], hh);
+    half_kick(p, st, i, zero, zero, st.load[i], hh);
     drift(p, i, h);
     if ((p.x[i] - x0).squaredNorm() > reach * reach) return false;
     eval_load(st, p, i, t0 + static_cast<double>(k + 1) * h, loads);
-    half_kick(p, i, zero, zero, st.load[i], hh);
+    half_kick(p, st, i, zero, zero, st.load[i], hh);
     check_finite(p, i);
   }
   s.free_substeps += n;

@@ -111,8 +111,9 @@ struct ContactForce {
 inline constexpr double kSqrt5over6 = 0.912870929175276855;
 
 /// Hertz normal + Mindlin tangential force (ORACLES 2.2-2.3); updates the shear history.
-inline ContactForce contact_force(const HertzMindlin& law, const ContactGeom& g, ContactHistory& h,
-                                  double dt) {
+[[gnu::always_inline]] inline ContactForce contact_force(const HertzMindlin& law,
+                                                         const ContactGeom& g, ContactHistory& h,
+                                                         double dt) {
   const double sqrt_rd = std::sqrt(g.r_eff * g.overlap);
   const double kn = (4.0 / 3.0) * law.youngs_eff * sqrt_rd;
   const double sn = 2.0 * law.youngs_eff * sqrt_rd;
@@ -182,8 +183,9 @@ inline void rolling_torque(const RollingEpsd& r, const ContactGeom& g, ContactHi
 
 /// Full contact: law then rolling slot.
 template <class Law, class Roll>
-inline ContactForce contact(const Law& law, const Roll& roll, const ContactGeom& g,
-                            ContactHistory& h, double dt) {
+[[gnu::always_inline]] inline ContactForce contact(const Law& law, const Roll& roll,
+                                                   const ContactGeom& g, ContactHistory& h,
+                                                   double dt) {
   ContactForce c = contact_force(law, g, h, dt);
   rolling_torque(roll, g, h, dt, c);
   return c;

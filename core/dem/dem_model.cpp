@@ -84,8 +84,15 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
 
 void DemState::resize(const Particles& p) {
   const std::size_t n = p.size();
+  inv_mass.resize(n);
+  inv_inertia.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    inv_mass[i] = 1.0 / p.mass[i];
+    inv_inertia[i] = 1.0 / p.inertia[i];
+  }
   if (wall_history.size() == n) return;
   wall_history.resize(n);
+  wall_touch.resize(n, 0);
   force.resize(n, Vec3::Zero());
   torque.resize(n, Vec3::Zero());
   load.resize(n);

@@ -103,10 +103,12 @@ struct DemState {
   PairList pairs;
   CellGrid grid;
   std::vector<std::array<ContactHistory, kWallSlots>> wall_history;
-  std::vector<Vec3> force, torque;         ///< contact force / torque of the last substep
-  std::vector<ParticleLoad> load;          ///< external load at the current state
-  std::vector<double> landing_time;        ///< first bed contact [s]; NaN until it happens
-  std::vector<Vec3> landing_position;      ///< centre at first bed contact [m]
+  std::vector<std::uint8_t> wall_touch;       ///< bit s: wall slot s has live history
+  std::vector<Vec3> force, torque;            ///< contact force / torque of the last substep
+  std::vector<double> inv_mass, inv_inertia;  ///< 1/m, 1/I (filled by resize)
+  std::vector<ParticleLoad> load;             ///< external load at the current state
+  std::vector<double> landing_time;           ///< first bed contact [s]; NaN until it happens
+  std::vector<Vec3> landing_position;         ///< centre at first bed contact [m]
   std::vector<std::uint8_t> touching;      ///< 1 if the stone touched anything at the last substep
   std::vector<std::uint8_t> contact_mode;  ///< 1 if the stone took contact steps last call
   std::vector<std::uint32_t> members;      ///< scratch: indices in contact mode

@@ -65,66 +65,61 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
 }
 
 /// One plane contact of stone i: signed distance `dist` of the centre from the plane along
-/// the unit normal n (into the domain).
+/// the unit normal n (into the domain). Slot bit `bit` of st.wall_touch marks live history.
 template <class Law, class Roll>
-bool wall_contact(const Law& law, const Roll& roll, const Particles& p, DemState& st,
-                  std::uint32_t i, const Vec3& n, double dist, ContactHistory& h, double dt,
-                  double overlap_limit) {
+[[gnu::always_inline]] inline bool wall_contact(const Law& law, const Roll& roll,
+                                                const Particles& p, DemState& st, std::uint32_t i,
+                                                const Vec3& n, double dist, int slot, double dt,
+                                                double overlap_limit) {
   const double r = p.radius[i], overlap = r - dist;
+  const auto bit = static_cast<std::uint8_t>(1u << slot);
   if (overlap <= 0.0) {
-    h = ContactHistory{};
+    if (st.wall_touch[i] & bit) {
+      st.wall_history[i][slot] = ContactHistory{};
+      st.wall_touch[i] = static_cast<std::uint8_t>(st.wall_touch[i] & ~bit);
+    }
     return false;
   }
   if (overlap > overlap_limit * r) overlap_error(p, i, -1, overlap, overlap_limit * r);
   const double m = p.mass[i];
   const ContactGeom g{n,          overlap,      r,         m,  r - 0.5 * overlap, 0.0, p.v[i],
                       p.omega[i], Vec3::Zero(), m * r * r, 0.0};
-  const ContactForce c = contact(law, roll, g, h, dt);
+  const ContactForce c = contact(law, roll, g, st.wall_history[i][slot], dt);
+  st.wall_touch[i] |= bit;
   st.force[i] += c.force;
   st.torque[i] += c.torque_i;
   st.touching[i] = 1;
   return true;
 }
 
-template <class Law, class Roll>
-std::size_t bed_loop(const Law& law, const Roll& roll, const BedPlane& bed, const Particles& p,
-                     DemState& st, double dt, double t, double overlap_limit) {
+/// Zeroes the contact sums of every member and adds the bed and side-wall contacts (one pass).
+template <class BedLaw, class BedRoll, class WallLaw, class WallRoll>
+std::size_t wall_loop(const BedLaw& bl, const BedRoll& br, const WallLaw& wl, const WallRoll& wr,
+                      const DemModel& m, const Particles& p, DemState& st, double dt, double t) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double lo[2] = {m.walls.x_min.value_or(-inf), m.walls.y_min.value_or(-inf)};
+  const double hi[2] = {m.walls.x_max.value_or(inf), m.walls.y_max.value_or(inf)};
+  const bool bed = m.bed.has_value();
+  const BedPlane plane = bed ? *m.bed : BedPlane{};
+  const double lim = m.overlap_limit;
   std::size_t n = 0;
   for (const std::uint32_t i : st.members) {
-    const double dist = (p.x[i] - bed.point).dot(bed.normal);
-    if (wall_contact(law, roll, p, st, i, bed.normal, dist, st.wall_history[i][kBed], dt,
-                     overlap_limit)) {
+    st.force[i].setZero();
+    st.torque[i].setZero();
+    st.touching[i] = 0;
+    const Vec3& x = p.x[i];
+    if (bed && wall_contact(bl, br, p, st, i, plane.normal, (x - plane.point).dot(plane.normal),
+                            kBed, dt, lim)) {
       ++n;
       if (std::isnan(st.landing_time[i])) {
         st.landing_time[i] = t;
-        st.landing_position[i] = p.x[i];
+        st.landing_position[i] = x;
       }
     }
-  }
-  return n;
-}
-
-template <class Law, class Roll>
-std::size_t side_loop(const Law& law, const Roll& roll, const SideWalls& w, const Particles& p,
-                      DemState& st, double dt, double overlap_limit) {
-  std::size_t n = 0;
-  const auto one = [&](std::uint32_t i, const std::optional<double>& pos, int axis, double sign,
-                       int slot) {
-    if (!pos) return;
-    Vec3 nrm = Vec3::Zero();
-    nrm[axis] = sign;
-    const double dist = sign * (p.x[i][axis] - *pos);
-    if (p.radius[i] <= dist) {  // fast path: the common free case
-      st.wall_history[i][slot] = ContactHistory{};
-      return;
+    for (int a = 0; a < 2; ++a) {
+      n += wall_contact(wl, wr, p, st, i, Vec3::Unit(a), x[a] - lo[a], kXMin + 2 * a, dt, lim);
+      n += wall_contact(wl, wr, p, st, i, -Vec3::Unit(a), hi[a] - x[a], kXMax + 2 * a, dt, lim);
     }
-    n += wall_contact(law, roll, p, st, i, nrm, dist, st.wall_history[i][slot], dt, overlap_limit);
-  };
-  for (const std::uint32_t i : st.members) {
-    one(i, w.x_min, 0, 1.0, kXMin);
-    one(i, w.x_max, 0, -1.0, kXMax);
-    one(i, w.y_min, 1, 1.0, kYMin);
-    one(i, w.y_max, 1, -1.0, kYMax);
   }
   return n;
 }
@@ -132,27 +127,14 @@ std::size_t side_loop(const Law& law, const Roll& roll, const SideWalls& w, cons
 }  // namespace
 
 void contact_forces(const DemModel& m, DemState& st, const Particles& p, double dt, double t) {
-  for (const std::uint32_t i : st.members) {
-    st.force[i].setZero();
-    st.torque[i].setZero();
-    st.touching[i] = 0;
-  }
   std::size_t n =
+      std::visit([&](const auto& bl, const auto& br, const auto& wl,
+                     const auto& wr) { return wall_loop(bl, br, wl, wr, m, p, st, dt, t); },
+                 m.stone_bed.law, m.stone_bed.rolling, m.stone_wall.law, m.stone_wall.rolling);
+  n +=
       std::visit([&](const auto& law,
                      const auto& roll) { return pair_loop(law, roll, p, st, dt, m.overlap_limit); },
                  m.stone_stone.law, m.stone_stone.rolling);
-  if (m.bed)
-    n += std::visit(
-        [&](const auto& law, const auto& roll) {
-          return bed_loop(law, roll, *m.bed, p, st, dt, t, m.overlap_limit);
-        },
-        m.stone_bed.law, m.stone_bed.rolling);
-  if (m.walls.x_min || m.walls.x_max || m.walls.y_min || m.walls.y_max)
-    n += std::visit(
-        [&](const auto& law, const auto& roll) {
-          return side_loop(law, roll, m.walls, p, st, dt, m.overlap_limit);
-        },
-        m.stone_wall.law, m.stone_wall.rolling);
   st.contacts = n;
 }
 
