@@ -15,6 +15,10 @@
 
 namespace riprap::fluid {
 
+/// Loops over fewer nodes than this run serially: an OpenMP region costs more than it saves
+/// on the coarse multigrid levels, and far more when the cores are shared.
+inline constexpr std::size_t kParallelMinNodes = 32768;
+
 /// An index box with one ghost layer: nodes (i, j, k) with i in [-1, n[0]] etc.
 struct Box {
   std::array<int, 3> n{1, 1, 1};  ///< real nodes per direction

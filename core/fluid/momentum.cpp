@@ -149,7 +149,7 @@ void assemble(const MomentumInputs& in, Stencil7& a) {
     st.cell[e] = cells.stride(e);
     for (int d = 0; d < 3; ++d) st.lat[d][e] = g.lattice(d).stride(e);
   }
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
   for (int k = 0; k < L.n[2]; ++k) {
     for (int j = 0; j < L.n[1]; ++j) {
       for (int i = 0; i < L.n[0]; ++i) {

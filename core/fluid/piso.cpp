@@ -112,7 +112,7 @@ void FluidSolver::load_sources() {
   for (int c = 0; c < 3; ++c) {
     const Box L = grid_.lattice(c);
     const std::ptrdiff_t sc = cells.stride(c);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
     for (int k = 0; k < L.n[2]; ++k)
       for (int j = 0; j < L.n[1]; ++j)
         for (int i = 0; i < L.n[0]; ++i) {
@@ -187,8 +187,8 @@ StepStats FluidSolver::step(double dt) {
     }
     for (int c = 0; c < 3; ++c) bc_.fill_velocity_ghosts(c, f_.u[c], t_new);
     bc_.fill_pressure_ghosts(f_.p);
-    time_ = t_new;
     last_dt_ = dt;
+    time_ = t_new;
     st.dt = dt;
     st.time = time_;
     // 5. guards
@@ -208,6 +208,7 @@ void FluidSolver::momentum_predictor(double dt, double t_new, StepStats& st) {
                                              spec_.momentum_max_sweeps, res);
     add_pressure_gradient(c, 1.0);
   }
+  check_finite_velocity("after the momentum predictor");
 }
 
 // b += sign * c_f * dp/dx_c at the interior nodes of lattice c (c_f = eps_f for model A).
@@ -217,7 +218,7 @@ void FluidSolver::add_pressure_gradient(int c, double sign) {
   const double ih = 1.0 / grid_.h[c];
   const bool model_a = spec_.model == CouplingModel::A;
   Stencil7& a = mom_[c];
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
   for (int k = 0; k < L.n[2]; ++k)
     for (int j = 0; j < L.n[1]; ++j)
       for (int i = 0; i < L.n[0]; ++i) {

@@ -117,6 +117,7 @@ class FluidSolver {
   void correct_velocity();
   void apply_boundaries(double t);
   void check_guards(double dt, StepStats& st) const;
+  void check_finite_velocity(const char* stage) const;
   double cfl(double dt, std::array<int, 3>* where) const;
 
   FluidSpec spec_;

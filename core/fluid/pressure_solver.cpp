@@ -11,7 +11,7 @@ namespace {
 
 double dot(const Box& bx, const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static)
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -23,7 +23,7 @@ double dot(const Box& bx, const std::vector<double>& a, const std::vector<double
 
 double sum_abs(const Box& bx, const std::vector<double>& a) {
   double s = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static)
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -35,7 +35,7 @@ double sum_abs(const Box& bx, const std::vector<double>& a) {
 
 void matvec(const Stencil7& a, const std::vector<double>& x, std::vector<double>& y) {
   const Box& bx = a.box;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -46,7 +46,7 @@ void matvec(const Stencil7& a, const std::vector<double>& x, std::vector<double>
 
 // y = x + beta * y on real nodes (CG direction update); axpy: y += alpha * x.
 void xpby(const Box& bx, const std::vector<double>& x, double beta, std::vector<double>& y) {
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -56,7 +56,7 @@ void xpby(const Box& bx, const std::vector<double>& x, double beta, std::vector<
 }
 
 void axpy(const Box& bx, double alpha, const std::vector<double>& x, std::vector<double>& y) {
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -123,7 +123,7 @@ void PressureSolver::build_coarse(std::size_t l) {
   const Box& fb = f.box;
   // Galerkin face sums rescaled by h_fine / h_coarse (1/2 along coarsened directions).
   const double rx = co[0] ? 0.5 : 1.0, ry = co[1] ? 0.5 : 1.0, rz = co[2] ? 0.5 : 1.0;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (cb.real_size() > kParallelMinNodes)
   for (int K = 0; K < cb.n[2]; ++K) {
     for (int J = 0; J < cb.n[1]; ++J) {
       for (int I = 0; I < cb.n[0]; ++I) {
@@ -207,7 +207,7 @@ void PressureSolver::vcycle(std::size_t l, const std::vector<double>& rhs, std::
         cl.rhs[cb.id(co[0] ? i / 2 : i, co[1] ? j / 2 : j, co[2] ? k / 2 : k)] +=
             lv.r[fb.id(i, j, k)];
   vcycle(l + 1, cl.rhs, cl.x);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (fb.real_size() > kParallelMinNodes)
   for (int k = 0; k < fb.n[2]; ++k)
     for (int j = 0; j < fb.n[1]; ++j)
       for (int i = 0; i < fb.n[0]; ++i)
@@ -225,6 +225,7 @@ SolveReport PressureSolver::solve(const Stencil7& a, std::vector<double>& x, boo
   if (singular) remove_mean(bx, r_);
   const double nf = norm_factor(a, x);
   SolveReport rep;
+  rep.norm_factor = nf;
   rep.initial_residual = sum_abs(bx, r_) / nf;
   const double target = final_corrector || spec_.rel_tol <= 0.0
                             ? spec_.tolerance

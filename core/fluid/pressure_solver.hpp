@@ -38,6 +38,7 @@ struct SolveReport {
   int iterations = 0;
   double initial_residual = 0.0;  ///< normalised
   double final_residual = 0.0;    ///< normalised
+  double norm_factor = 1.0;       ///< OpenFOAM normalisation, from the initial guess
 };
 
 class PressureSolver {

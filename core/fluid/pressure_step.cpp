@@ -29,7 +29,7 @@ void FluidSolver::compute_hbya() {
     const std::vector<double>& u = f_.u[c];
     const std::ptrdiff_t sc = L.stride(c);
     const bool outlet = c == 0 && bc_.has_outlet();
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
     for (int k = 0; k < L.n[2]; ++k)
       for (int j = 0; j < L.n[1]; ++j) {
         std::ptrdiff_t q = L.id(0, j, k);
@@ -63,7 +63,7 @@ void FluidSolver::assemble_pressure(double dt) {
   const double pb = bc_.face(1).pressure;
   std::array<Box, 3> L{grid_.lattice(0), grid_.lattice(1), grid_.lattice(2)};
   Stencil7& a = peqn_;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (grid_.cell_count() > kParallelMinNodes)
   for (int k = 0; k < grid_.n[2]; ++k)
     for (int j = 0; j < grid_.n[1]; ++j)
       for (int i = 0; i < grid_.n[0]; ++i) {
@@ -105,7 +105,7 @@ void FluidSolver::correct_velocity() {
     const double ih = 1.0 / grid_.h[c];
     const bool outlet = c == 0 && bc_.has_outlet();
     const double pb = bc_.face(1).pressure;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
     for (int k = 0; k < L.n[2]; ++k)
       for (int j = 0; j < L.n[1]; ++j)
         for (int i = 0; i < L.n[0]; ++i) {
@@ -143,7 +143,7 @@ void FluidSolver::update_eddy_viscosity() {
     }
     const double delta = std::cbrt(grid_.h[0] * grid_.h[1] * grid_.h[2]);
     const double depth = grid_.n[2] * grid_.h[2];
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (grid_.cell_count() > kParallelMinNodes)
     for (int k = 0; k < grid_.n[2]; ++k)
       for (int j = 0; j < grid_.n[1]; ++j)
         for (int i = 0; i < grid_.n[0]; ++i) {
@@ -201,7 +201,7 @@ double FluidSolver::max_divergence(std::array<int, 3>* where, double* sum_abs) c
 }
 
 // Step 5: guards. NaN first (it poisons the others), then CFL, then mass.
-void FluidSolver::check_guards(double dt, StepStats& st) const {
+void FluidSolver::check_finite_velocity(const char* stage) const {
   const char* names[3] = {"x-face", "y-face", "z-face"};
   for (int c = 0; c < 3; ++c) {
     const Box L = grid_.lattice(c);
@@ -209,9 +209,14 @@ void FluidSolver::check_guards(double dt, StepStats& st) const {
       for (int j = 0; j < L.n[1]; ++j)
         for (int i = 0; i < L.n[0]; ++i)
           if (!std::isfinite(f_.u[c][L.id(i, j, k)]))
-            throw NumericalError("NaN velocity", cell_name(names[c], i, j, k),
-                                 "after the PISO step at t = " + std::to_string(time_));
+            throw NumericalError(
+                "NaN velocity", cell_name(names[c], i, j, k),
+                std::string(stage) + " (step from t = " + std::to_string(time_) + " s)");
   }
+}
+
+void FluidSolver::check_guards(double dt, StepStats& st) const {
+  check_finite_velocity("after the correctors");
   const Box cells = grid_.cells();
   for (int k = 0; k < grid_.n[2]; ++k)
     for (int j = 0; j < grid_.n[1]; ++j)
@@ -228,9 +233,9 @@ void FluidSolver::check_guards(double dt, StepStats& st) const {
                              " s)");
   double sum = 0.0;
   st.max_divergence = max_divergence(&w, &sum) * dt;
-  // |div(eps u) + d eps/dt|_1 from the corrected velocities, normalised like the pressure
-  // residual (it equals that residual when the correction is consistent)
-  st.continuity_residual = sum / norm_factor(peqn_, pwork_);
+  // |div(eps u) + d eps/dt|_1 from the corrected velocities, normalised like the final
+  // pressure residual (equal to it when the correction is consistent)
+  st.continuity_residual = sum / st.pressure[std::size_t(spec_.piso_correctors - 1)].norm_factor;
   if (st.max_divergence > spec_.divergence_max)
     throw NumericalError("divergence", cell_name("cell", w[0], w[1], w[2]),
                          "|div(eps u)| dt / eps = " + std::to_string(st.max_divergence) + " > " +

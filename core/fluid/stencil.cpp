@@ -19,7 +19,7 @@ void rb_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vecto
   const std::ptrdiff_t sx = bx.sx(), sxy = bx.sxy();
   for (int pass = 0; pass < 2; ++pass) {
     const int colour = reverse ? 1 - pass : pass;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
     for (int k = 0; k < bx.n[2]; ++k) {
       for (int j = 0; j < bx.n[1]; ++j) {
         const int i0 = (colour + j + k) & 1;
@@ -38,7 +38,7 @@ void residual(const Stencil7& a, const std::vector<double>& x, const std::vector
               std::vector<double>& r) {
   const Box& bx = a.box;
   r.assign(bx.padded_size(), 0.0);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -50,7 +50,7 @@ void residual(const Stencil7& a, const std::vector<double>& x, const std::vector
 double norm_factor(const Stencil7& a, const std::vector<double>& x) {
   const Box& bx = a.box;
   double sum = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : sum) schedule(static)
+#pragma omp parallel for collapse(2) reduction(+ : sum) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -59,7 +59,7 @@ double norm_factor(const Stencil7& a, const std::vector<double>& x) {
   }
   const double mean = sum / double(bx.real_size());
   double nf = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : nf) schedule(static)
+#pragma omp parallel for collapse(2) reduction(+ : nf) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
@@ -76,7 +76,7 @@ double norm_factor(const Stencil7& a, const std::vector<double>& x) {
 double residual_l1(const Stencil7& a, const std::vector<double>& x) {
   const Box& bx = a.box;
   double s = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static)
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);

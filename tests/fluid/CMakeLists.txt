@@ -1,0 +1,3 @@
+riprap_add_test(test_fluid fluid
+  SOURCES test_pressure.cpp test_verification.cpp test_channel.cpp test_guards.cpp
+  LIBS riprap_fluid)

@@ -1,0 +1,107 @@
+// Channel flows with an inlet and an outlet:
+//  - laminar plane Poiseuille flow: a uniform inflow U between no-slip plates develops into
+//    u(z) = 1.5 U (1 - (2z/H - 1)^2) (e.g. White, Viscous Fluid Flow, 3rd ed., eq. 3-34);
+//  - a non-uniform fluid fraction alpha(y, z) with no exchange keeps a uniform flow uniform
+//    (the alpha terms of eq. (1)-(2) are consistent), models A and B;
+//  - an open channel over a rough bed (Nikuradse wall function) with the mixing-length eddy
+//    viscosity keeps the log law u = (u*/kappa) ln(30 z / k_s) (Nikuradse 1933) when driven by
+//    the body force u*^2 / H that balances the bed shear.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "fluid_cases.hpp"
+
+namespace riprap::fluid {
+namespace {
+
+FluidSpec channel(double length, double depth, double h, double nu) {
+  FluidSpec s = test::box_spec(length, h, depth, h, nu);
+  s.boundary.face[0] = FaceBc{BcType::inlet};
+  s.boundary.face[1] = FaceBc{BcType::outlet};
+  s.current.profile = ProfileKind::uniform;
+  s.current.mean_speed = 1.0;
+  return s;
+}
+
+TEST(FluidChannel, PoiseuilleProfileWithinHalfPercent) {
+  const double H = 1.0, h = H / 20;
+  FluidSpec s = channel(8.0, H, h, 0.1);  // Re = U H / nu = 10
+  s.boundary.face[4] = FaceBc{BcType::no_slip};
+  s.boundary.face[5] = FaceBc{BcType::no_slip};
+  FluidSolver fs(s);
+  fs.set_velocity([](const Vec3&) { return Vec3(1.0, 0.0, 0.0); });
+  double max_cont = 0.0;
+  while (fs.time() < 25.0) max_cont = std::max(max_cont, fs.step().continuity_residual);
+  EXPECT_LE(max_cont, 1e-6);
+  const Grid& g = fs.grid();
+  const int i = int(6.0 / g.h[0]);  // x = 6 H, past the entrance length (~ (0.6 + 0.05 Re) H)
+  double worst = 0.0;
+  for (int k = 0; k < g.n[2]; ++k) {
+    const double z = (k + 0.5) * g.h[2];
+    const double exact = 1.5 * (1.0 - std::pow(2.0 * z / H - 1.0, 2));
+    worst = std::max(worst, std::abs(fs.face_velocity(0, i, 0, k) - exact) / 1.5);
+  }
+  std::printf("Poiseuille: max |u - u_exact| / u_max = %.4f %%\n", 100 * worst);
+  EXPECT_LT(worst, 0.005);
+}
+
+TEST(FluidChannel, NonUniformFluidFractionKeepsUniformFlowUniform) {
+  for (CouplingModel model : {CouplingModel::A, CouplingModel::B}) {
+    FluidSpec s = channel(4.0, 2.0, 0.25, 1e-3);
+    s.grid.length.y() = 2.0;
+    s.model = model;
+    FluidSolver fs(s);
+    fs.set_velocity([](const Vec3&) { return Vec3(1.0, 0.0, 0.0); });
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> U(0.4, 1.0);
+    const Grid& g = fs.grid();
+    std::vector<double> col(std::size_t(g.n[1] * g.n[2]));
+    for (double& a : col) a = U(rng);
+    for (int k = 0; k < g.n[2]; ++k)
+      for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i)
+          fs.sources().alpha[g.cell_index(i, j, k)] = col[std::size_t(j + g.n[1] * k)];
+    for (int n = 0; n < 20; ++n) fs.step();
+    double dev = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const Box L = g.lattice(c);
+      for (int k = 0; k < L.n[2]; ++k)
+        for (int j = 0; j < L.n[1]; ++j)
+          for (int i = 0; i < L.n[0]; ++i)
+            dev = std::max(dev, std::abs(fs.face_velocity(c, i, j, k) - (c == 0 ? 1.0 : 0.0)));
+    }
+    EXPECT_LT(dev, 1e-9) << "model " << (model == CouplingModel::A ? "A" : "B");
+  }
+}
+
+TEST(FluidChannel, RoughBedKeepsLogLaw) {
+  const double H = 2.0, h = 0.1, ks = 0.05;
+  FluidSpec s = channel(16.0, H, h, 1e-6);
+  s.current.profile = ProfileKind::log;
+  s.current.bed_roughness = ks;
+  s.boundary.face[4] = FaceBc{BcType::wall_function};
+  s.boundary.face[4].roughness = ks;
+  s.eddy_viscosity = EddyViscosity::mixing_length;
+  FluidSolver fs(s);
+  const Current cur(s.current, H);
+  const double us = cur.friction_velocity();
+  fs.set_velocity([&](const Vec3& x) { return cur.velocity(x, 0.0); });
+  for (auto& f : fs.sources().body_force) f = Vec3(us * us / H, 0.0, 0.0);
+  while (fs.time() < 40.0) fs.step();
+  const Grid& g = fs.grid();
+  const int i = int(0.8 * g.n[0]);
+  double worst = 0.0;
+  for (int k = 0; k < g.n[2]; ++k) {
+    const double z = (k + 0.5) * g.h[2];
+    const double log_law = us / kVonKarman * std::log(30.0 * z / ks);
+    worst = std::max(worst, std::abs(fs.face_velocity(0, i, 0, k) - log_law) / log_law);
+  }
+  std::printf("log law: u* = %.4f m/s, max relative deviation at x = 0.8 L: %.2f %%\n", us,
+              100 * worst);
+  EXPECT_LT(worst, 0.03);
+}
+
+}  // namespace
+}  // namespace riprap::fluid

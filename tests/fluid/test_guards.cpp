@@ -1,0 +1,97 @@
+// Guards and input checks: every failure names its place (STYLE.md section 3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.hpp"
+#include "fluid_cases.hpp"
+
+namespace riprap::fluid {
+namespace {
+
+FluidSpec small_channel() {
+  FluidSpec s = test::box_spec(2.0, 1.0, 1.0, 0.25, 1e-3);
+  s.boundary.face[0] = FaceBc{BcType::inlet};
+  s.boundary.face[1] = FaceBc{BcType::outlet};
+  s.current.mean_speed = 1.0;
+  return s;
+}
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FluidGuards, CflNamesTheCell) {
+  FluidSpec s = small_channel();
+  s.time.fixed_dt = 2.0;  // CFL = 1 m/s * 2 s / 0.25 m = 8 > cfl_max 4
+  FluidSolver fs(s);
+  fs.set_velocity([](const Vec3&) { return Vec3(1.0, 0.0, 0.0); });
+  const std::string msg = error_of([&] { fs.step(); });
+  EXPECT_NE(msg.find("CFL"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cell ("), std::string::npos) << msg;
+}
+
+TEST(FluidGuards, NanVelocityNamesTheFace) {
+  FluidSolver fs(small_channel());
+  fs.set_velocity([](const Vec3& x) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return Vec3(x.x() > 0.9 && x.x() < 1.1 && x.y() < 0.25 && x.z() < 0.25 ? nan : 1.0, 0, 0);
+  });
+  const std::string msg = error_of([&] { fs.step(); });
+  EXPECT_NE(msg.find("NaN velocity"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("x-face ("), std::string::npos) << msg;
+}
+
+TEST(FluidGuards, DivergenceGuardNamesTheCell) {
+  FluidSpec s = small_channel();
+  s.divergence_max = 0.0;  // any round-off trips it
+  s.pressure.tolerance = 1e-3;
+  FluidSolver fs(s);
+  for (auto& f : fs.sources().body_force) f = Vec3(0.0, 0.0, -1.0);
+  const std::string msg = error_of([&] { fs.step(0.01); });
+  EXPECT_NE(msg.find("divergence"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cell ("), std::string::npos) << msg;
+}
+
+TEST(FluidGuards, BadFluidFractionNamesTheCell) {
+  FluidSolver fs(small_channel());
+  fs.sources().alpha[fs.grid().cell_index(3, 2, 1)] = 0.0;
+  const std::string msg = error_of([&] { fs.step(0.01); });
+  EXPECT_NE(msg.find("cell (3, 2, 1)"), std::string::npos) << msg;
+}
+
+TEST(FluidGuards, InputErrorsGivePointers) {
+  FluidSpec s = small_channel();
+  s.boundary.face[3] = FaceBc{BcType::inlet};
+  EXPECT_THROW(FluidSolver{s}, InputError);
+  s = small_channel();
+  s.boundary.face[4] = FaceBc{BcType::wall_function};
+  s.boundary.face[4].roughness = 2.0;  // larger than 30 z_P / e
+  EXPECT_THROW(FluidSolver{s}, InputError);
+  s = small_channel();
+  s.grid.cell_size = -1.0;
+  EXPECT_THROW(FluidSolver{s}, InputError);
+}
+
+TEST(FluidSampling, TrilinearVelocityAndPressureGradient) {
+  // A linear field is reproduced exactly inside the box; a no-slip wall gives zero on it.
+  FluidSpec s = test::box_spec(2.0, 1.0, 1.0, 0.125, 1e-3);
+  s.boundary.face[4] = FaceBc{BcType::no_slip};
+  FluidSolver fs(s);
+  fs.set_velocity([](const Vec3& x) { return Vec3(0.5 + x.z(), 0.0, 0.0); });
+  const Vec3 u = fs.velocity(Vec3(0.73, 0.41, 0.52));
+  EXPECT_NEAR(u.x(), 1.02, 1e-12);
+  EXPECT_NEAR(fs.velocity(Vec3(0.73, 0.41, 0.0)).x(), 0.0, 1e-12);  // on the no-slip bed
+  EXPECT_NEAR(fs.kinematic_pressure_gradient(Vec3(0.7, 0.5, 0.5)).norm(), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace riprap::fluid
