@@ -87,7 +87,7 @@ DemSpec deck_spec(double half_width) {
   DemSpec s;
   s.stone = {5.0e10, 0.45};
   s.bed_material = s.wall_material = s.stone;
-  s.stone_stone = {0.3, 0.5, false, RollingNone{}};
+  s.stone_stone = {0.3, 0.5, false, true, RollingNone{}};  // LAMMPS mindlin: cap spring + damping
   s.stone_bed = s.stone_wall = s.stone_stone;
   s.walls = {-half_width, half_width, -half_width, half_width};
   s.time.dem_step = 9.72e-6;

@@ -63,6 +63,7 @@ HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial&
   law.beta = le / std::sqrt(le * le + kPi * kPi);
   law.friction = spec.friction;
   law.limit_force = spec.limit_force;
+  law.limit_total = spec.limit_total;
   return law;
 }
 

@@ -44,6 +44,12 @@ struct ContactSpec {
   double restitution = 0.3;  ///< e in (0, 1] [-]
   double friction = 0.5;     ///< Coulomb mu >= 0 [-]
   bool limit_force = false;  ///< true: F_n = max(F_n, 0) (no viscous attraction, ORACLES 2.5)
+  /// false (LIGGGHTS, ORACLES 2.3): Coulomb test on the elastic part k_t |xi| only, damping
+  /// added when sticking, so |F_t| may exceed mu |F_n| early in a fast-slipping contact (+19 %
+  /// friction impulse in Chung & Ooi test 6 at w0 = 6 rad/s). true: the test and the cap apply
+  /// to spring + damping together and the spring then holds the capped force, so |F_t| <=
+  /// mu |F_n| always (reproduces the rigid-body sliding limits of tests 6-8 to 1e-3).
+  bool limit_total = false;
   RollingLaw rolling = RollingNone{};
 };
 
@@ -54,6 +60,7 @@ struct HertzMindlin {
   double beta = 0.0;        ///< ln e / sqrt(ln^2 e + pi^2) (<= 0)
   double friction = 0.0;    ///< mu [-]
   bool limit_force = false;
+  bool limit_total = false;
 };
 using ContactLaw = std::variant<HertzMindlin>;
 
@@ -127,17 +134,27 @@ inline constexpr double kSqrt5over6 = 0.912870929175276855;
   h.shear += vt * dt;
   h.shear -= h.shear.dot(g.n) * g.n;  // rotate the history into the current tangent plane
   const double kt = 8.0 * law.shear_eff * sqrt_rd;
+  const double gamma_t = -2.0 * kSqrt5over6 * law.beta * std::sqrt(kt * g.m_eff);
   Vec3 ft = -kt * h.shear;
   const double ft_max = law.friction * std::abs(fn);
-  const double ft2 = ft.squaredNorm();
   bool sliding = false;
-  if (ft2 > ft_max * ft_max) {
-    ft *= ft_max / std::sqrt(ft2);
-    h.shear = ft / -kt;
-    sliding = true;
+  if (!law.limit_total) {
+    const double ft2 = ft.squaredNorm();
+    if (ft2 > ft_max * ft_max) {
+      ft *= ft_max / std::sqrt(ft2);
+      h.shear = ft / -kt;
+      sliding = true;
+    } else {
+      ft -= gamma_t * vt;
+    }
   } else {
-    const double gamma_t = -2.0 * kSqrt5over6 * law.beta * std::sqrt(kt * g.m_eff);
     ft -= gamma_t * vt;
+    const double ft2 = ft.squaredNorm();
+    if (ft2 > ft_max * ft_max) {
+      ft *= ft_max / std::sqrt(ft2);
+      h.shear = ft / -kt;  // the spring carries the capped force; damping restarts from it
+      sliding = true;
+    }
   }
   const Vec3 nxft = g.n.cross(ft);
   return {fn * g.n + ft, -g.arm_i * nxft, -g.arm_j * nxft, fn, kn, sliding};

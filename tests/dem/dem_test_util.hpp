@@ -13,11 +13,11 @@ struct CoMaterial {
 };
 
 inline DemSpec collision_spec(const CoMaterial& mat, double e, double mu, double dt, bool with_bed,
-                              bool limit_force = false) {
+                              bool limit_force = false, bool limit_total = false) {
   DemSpec s;
   s.stone = {mat.E, mat.nu};
   s.bed_material = {std::numeric_limits<double>::infinity(), mat.nu};  // rigid plane
-  s.stone_stone = {e, mu, limit_force, RollingNone{}};
+  s.stone_stone = {e, mu, limit_force, limit_total, RollingNone{}};
   s.stone_bed = s.stone_stone;
   if (!with_bed) s.bed.reset();
   s.time.dem_step = dt;
