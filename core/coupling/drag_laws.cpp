@@ -15,6 +15,9 @@ constexpr double kReMin = 1e-12;
 double cd_re24(const SchillerNaumann&, double re) {
   return re <= 1000.0 ? 1.0 + 0.15 * std::pow(re, 0.687) : 0.44 * re / 24.0;
 }
+double cd_re24(const Stokes&, double) {
+  return 1.0;
+}
 double cd_re24(const BrownLawler&, double re) {
   return 1.0 + 0.15 * std::pow(re, 0.681) + re / 24.0 * 0.407 / (1.0 + 8710.0 / re);
 }
@@ -133,6 +136,9 @@ Named info(const BrownLawler&) {
 Named info(const Cheng&) {
   return {"cheng", "Cheng (2009), spheres to Re 2e5"};
 }
+Named info(const Stokes&) {
+  return {"stokes", "Stokes (1851) creeping flow, Re < 0.1 only"};
+}
 
 // beta / (3 pi mu d) as a function of Re and eps, for every law.
 double beta_factor(const DragLaw& law, double re, double eps) {
@@ -179,8 +185,8 @@ bool drag_uses_sphericity(const DragLaw& law) {
 // one line here.
 const std::vector<DragLaw>& law_table() {
   static const std::vector<DragLaw> table = {
-      SchillerNaumann{},  KochHillCfdem{}, BenyahiaHkl{}, DiFelice{},
-      HaiderLevenspiel{}, Ganser{},        BrownLawler{}, Cheng{}};
+      SchillerNaumann{}, KochHillCfdem{}, BenyahiaHkl{}, DiFelice{}, HaiderLevenspiel{},
+      Ganser{},          BrownLawler{},   Cheng{},       Stokes{}};
   return table;
 }
 

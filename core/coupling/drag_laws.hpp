@@ -45,8 +45,12 @@ struct BrownLawler {};
 /// + 0.47 (1 - exp(-0.04 Re^0.38)), spheres, Re < 2e5.
 struct Cheng {};
 
+/// Stokes (1851) creeping flow: C_D = 24/Re. Exact for Re -> 0, within 10 % up to Re ~ 0.5;
+/// for fine sediment and for analytic tests, not for stones.
+struct Stokes {};
+
 using DragLaw = std::variant<SchillerNaumann, KochHillCfdem, BenyahiaHkl, DiFelice,
-                             HaiderLevenspiel, Ganser, BrownLawler, Cheng>;
+                             HaiderLevenspiel, Ganser, BrownLawler, Cheng, Stokes>;
 
 struct DragInput {
   double diameter;       ///< volume-equivalent diameter d [m]

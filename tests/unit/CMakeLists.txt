@@ -1,0 +1,3 @@
+riprap_add_test(test_unit unit
+  SOURCES drag_laws_test.cpp current_test.cpp scene_test.cpp stats_rng_test.cpp
+  LIBS riprap_scene)

@@ -1,0 +1,129 @@
+// Scene parsing: defaults, comments, overrides, error messages, presets.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+#include "scene/scene.hpp"
+
+namespace riprap::scene {
+namespace {
+
+const char* kMinimal = R"({
+  // engineers annotate their inputs
+  "water": {"depth": 12.0},
+  "stones": {"gradation": {"table": [{"diameter": 0.3, "count": 4}]}},
+  "release": {"preset": "point", "position": [0, 0, 11.5]}   /* block comments too */
+})";
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_scene_text(text, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scene, DefaultsOfSpec) {
+  const Scene s = load_scene_text(kMinimal);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_EQ(s.gravity, Vec3(0, 0, -9.81));
+  EXPECT_EQ(s.water.density, 1000.0);
+  EXPECT_EQ(s.water.viscosity, 1.0e-6);
+  EXPECT_EQ(s.current.mean_speed, 0.0);
+  EXPECT_EQ(s.stones.classes[0].density, 2650.0);
+  EXPECT_EQ(s.material.youngs_modulus, 5.0e10);
+  EXPECT_EQ(coupling::drag_name(s.fluid.drag), "schiller_naumann");
+  EXPECT_EQ(s.fluid.added_mass, 0.5);
+  EXPECT_TRUE(s.time.auto_end);
+  EXPECT_EQ(s.output.frames_per_second, 20.0);
+  EXPECT_TRUE(s.domain.contains(s.release.position));
+}
+
+TEST(Scene, OverridesAreValidatedLikeTheFile) {
+  const Scene s = load_scene_text(kMinimal, {"fluid.drag=di_felice", "current.mean_speed=1.5",
+                                             "water.depth=14", "name=override test"});
+  EXPECT_EQ(coupling::drag_name(s.fluid.drag), "di_felice");
+  EXPECT_EQ(s.current.mean_speed, 1.5);
+  EXPECT_EQ(s.water.depth, 14.0);
+  EXPECT_EQ(s.name, "override test");
+  EXPECT_NE(error_of(kMinimal, {"fluid.drag=nonsense"}).find("/fluid/drag"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"water.depth=-1"}).find("/water/depth"), std::string::npos);
+  EXPECT_NE(error_of(kMinimal, {"no_equals_sign"}).find("--set"), std::string::npos);
+}
+
+TEST(Scene, UnknownKeySuggestsNearestName) {
+  const std::string e = error_of(R"({"water": {"depth": 5}, "relase": {}})");
+  EXPECT_NE(e.find("/relase"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean \"release\""), std::string::npos) << e;
+}
+
+TEST(Scene, DryRunNeedsNoCurrentOrFluid) {
+  const Scene s = load_scene_text(
+      R"({"water": null, "release": {"preset": "explicit", "stones": [{"position": [0,0,1], "diameter": 0.2}]}})");
+  EXPECT_FALSE(s.water.present);
+  ASSERT_EQ(s.release.stones.size(), 1u);
+}
+
+TEST(Scene, ExplicitStonesGroupIntoClassesBySize) {
+  const Scene s =
+      load_scene_text(R"({"water": {"depth": 10}, "release": {"preset": "explicit", "stones": [
+      {"position": [0,0,5], "diameter": 0.3}, {"position": [1,0,5], "diameter": 0.2},
+      {"position": [2,0,5], "diameter": 0.3, "density": 2800}, {"position": [3,0,5], "diameter": 0.2}]}})");
+  const auto st = make_stones(s);
+  ASSERT_EQ(st.size(), 4u);
+  EXPECT_EQ(st[1].cls, st[3].cls);
+  EXPECT_NE(st[0].cls, st[2].cls);  // same size, other density
+  EXPECT_EQ(st[2].density, 2800.0);
+}
+
+TEST(Scene, MassGivesEquivalentDiameter) {
+  // paper_case.json: 5 kg at 2831 kg/m^3 is the 0.150 m sphere.
+  const Scene s = load_scene_text(R"({"water": {"depth": 15},
+      "stones": {"gradation": {"table": [{"mass": 5, "density": 2831, "count": 1}]}},
+      "release": {"position": [0, 0, 10]}})");
+  EXPECT_NEAR(s.stones.classes[0].diameter, 0.150, 5e-4);
+}
+
+TEST(Presets, BagIsPackedWithoutOverlapAtRequestedFraction) {
+  const Scene s = load_scene_text(R"({"water": {"depth": 15}, "seed": 3,
+      "stones": {"gradation": {"table": [{"diameter": 0.15, "count": 150}, {"diameter": 0.6, "count": 15}]}},
+      "release": {"preset": "bag", "position": [0, 0, 10], "solid_fraction": 0.3}})");
+  const auto st = make_stones(s);
+  ASSERT_EQ(st.size(), 165u);
+  double v = 0.0, r_max = 0.0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    v += sphere_volume(st[i].diameter);
+    EXPECT_EQ(st[i].release_time, 0.0);
+    for (std::size_t j = i + 1; j < st.size(); ++j) {
+      const double gap =
+          (st[i].position - st[j].position).norm() - 0.5 * (st[i].diameter + st[j].diameter);
+      ASSERT_GT(gap, 0.0) << "stones " << i << " and " << j << " overlap";
+    }
+    r_max = std::max(r_max, (st[i].position - s.release.position).norm() + 0.5 * st[i].diameter);
+  }
+  const double fraction = v / (4.0 / 3.0 * kPi * r_max * r_max * r_max);
+  EXPECT_GT(fraction, 0.2);  // the bag radius may grow by 3 % steps when RSA jams
+  EXPECT_LE(fraction, 0.3 + 1e-9);
+  // Same seed, same bag.
+  const auto again = make_stones(s);
+  for (std::size_t i = 0; i < st.size(); ++i) EXPECT_EQ(st[i].position, again[i].position);
+}
+
+TEST(Presets, PointReleasesInOrderAtInterval) {
+  const Scene s = load_scene_text(R"({"water": {"depth": 15},
+      "stones": {"gradation": {"table": [{"diameter": 0.2, "count": 3}, {"diameter": 0.4, "count": 2}]}},
+      "release": {"preset": "point", "position": [0, 0, 14], "interval": 0.5, "order": "coarse_first"}})");
+  const auto st = make_stones(s);
+  ASSERT_EQ(st.size(), 5u);
+  // Ids in class order; the coarse stones leave first.
+  EXPECT_EQ(st[3].release_time, 0.0);
+  EXPECT_EQ(st[4].release_time, 0.5);
+  EXPECT_EQ(st[0].release_time, 1.0);
+  EXPECT_EQ(st[2].release_time, 2.0);
+}
+
+}  // namespace
+}  // namespace riprap::scene

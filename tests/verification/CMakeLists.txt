@@ -1,0 +1,3 @@
+riprap_add_test(test_verification verification
+  SOURCES one_way_test.cpp
+  LIBS riprap_coupling)
