@@ -114,7 +114,7 @@ void run_facts(const Json& s, Data& d) {
                     run["time_stepping"]["max_step"].get<double>()));
   d.set("steps", std::to_string(run["steps"].get<long>()));
   d.set("simulated_time", num(run["simulated_time"], 2));
-  d.set("wall_total", num(s["wall_time"]["total_s"], 3));
+  d.set("wall_simulation", num(s["wall_time"]["simulation_s"], 3));
   const long n = run["stones"].get<long>(), landed = run["landed"].get<long>();
   const long exited = run["exited"].get<long>(), in_flight = run["in_flight"].get<long>();
   d.set("stone_count", std::to_string(n));

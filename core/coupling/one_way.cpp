@@ -130,13 +130,16 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
                     std::min(p.y() - m.domain.y0, m.domain.y1 - p.y()));
   };
   while (t < t1 && tr.status == StoneStatus::moving) {
+    const double remaining = t1 - t;
+    if (remaining <= 1e-12 * std::max(1.0, std::abs(t1))) break;  // round-off short of t1
     const double tau = relaxation_time(m, b, tr.submerged, x, v, t);
-    double h = std::min({m.relaxation_fraction * tau, m.max_step, t1 - t});
-    if (!(h > 1e-12 * std::max(1.0, t))) {
-      throw NumericalError(
-          "time step", "stone " + std::to_string(id),
-          "step collapsed to " + std::to_string(h) + " s at t = " + std::to_string(t) + " s");
+    const double h_phys = std::min(m.relaxation_fraction * tau, m.max_step);
+    if (!(h_phys > 1e-9)) {
+      throw NumericalError("time step", "stone " + std::to_string(id),
+                           "the drag relaxation step collapsed to " + std::to_string(h_phys) +
+                               " s at t = " + std::to_string(t) + " s");
     }
+    double h = std::min(h_phys, remaining);
     StepEnd e = rk4(m, b, tr.submerged, x, v, t, h);
     check_finite(e, id, t);
     ++tr.steps;

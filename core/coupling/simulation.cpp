@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include "common/error.hpp"
 
@@ -62,14 +63,26 @@ void OneWaySimulation::advance_frame() {
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
   // Stones are independent in one-way coupling; each writes only its own slots, so the result
-  // does not depend on the thread count or schedule.
+  // does not depend on the thread count or schedule. An exception must not leave the parallel
+  // region (that terminates the program): the one of the lowest stone index is kept and rethrown.
+  std::exception_ptr error;
+  std::ptrdiff_t error_index = n;
 #pragma omp parallel for schedule(dynamic, 8)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    const StoneBody body{2.0 * p_.radius[i], p_.mass[i]};
-    advance_stone(model_, body, p_.id[i], t_, t1, p_.x[i], p_.v[i], tracks_[i]);
-    p_.active[i] = tracks_[i].status == StoneStatus::moving ? 1 : 0;
+    try {
+      const StoneBody body{2.0 * p_.radius[i], p_.mass[i]};
+      advance_stone(model_, body, p_.id[i], t_, t1, p_.x[i], p_.v[i], tracks_[i]);
+      p_.active[i] = tracks_[i].status == StoneStatus::moving ? 1 : 0;
+    } catch (...) {
+#pragma omp critical(riprap_one_way_error)
+      if (k < error_index) {
+        error_index = k;
+        error = std::current_exception();
+      }
+    }
   }
+  if (error) std::rethrow_exception(error);
   t_ = t1;
   if (controls_.auto_end && all_settled()) {
     // End at the last event rather than at the frame boundary after it.

@@ -1,0 +1,3 @@
+riprap_add_test(test_regression regression
+  SOURCES cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)

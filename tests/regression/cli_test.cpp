@@ -1,0 +1,162 @@
+// The riprap command line as a user meets it: exit codes, broken scenes, determinism, the
+// samples' physics trends and the report.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result sh(const std::string& args) {
+  const std::string cmd = std::string(RIPRAP_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("riprap_test_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+const fs::path kSource = RIPRAP_SOURCE_DIR;
+
+TEST(Cli, HelpVersionAndUsageErrors) {
+  EXPECT_EQ(sh("--help").code, 0);
+  const Result v = sh("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.output.find("riprap "), std::string::npos);
+  EXPECT_EQ(sh("run --help").code, 0);
+  EXPECT_EQ(sh("frobnicate").code, 2);
+  EXPECT_EQ(sh("run " + (kSource / "samples/single-stone.json").string()).code, 2);  // no --out
+  EXPECT_EQ(sh("check /nonexistent/scene.json").code, 2);
+}
+
+TEST(Cli, BrokenScenesExitTwoNamingTheKeyAndWriteNothing) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(kSource / "tests/data/broken")) {
+    const fs::path scene = entry.path();
+    std::ifstream f(scene);
+    std::string first;
+    std::getline(f, first);
+    ASSERT_EQ(first.rfind("// expect: ", 0), 0u) << scene;
+    const std::string pointer = first.substr(11);
+    const Result check = sh("check " + scene.string());
+    EXPECT_EQ(check.code, 2) << scene << "\n" << check.output;
+    EXPECT_NE(check.output.find(pointer + ":"), std::string::npos)
+        << scene.filename() << " should name " << pointer << ", said: " << check.output;
+    const fs::path out = scratch("broken");
+    const Result run = sh("run " + scene.string() + " --out " + out.string());
+    EXPECT_EQ(run.code, 2) << scene;
+    EXPECT_FALSE(fs::exists(out)) << scene << " left files behind";
+    ++n;
+  }
+  EXPECT_GE(n, 10);
+}
+
+Json run_sample(const std::string& sample, const fs::path& out, const std::string& extra = "") {
+  const Result r = sh("run " + (kSource / "samples" / sample).string() + " --out " + out.string() +
+                      " --quiet " + extra);
+  EXPECT_EQ(r.code, 0) << r.output;
+  return Json::parse(slurp(out / "summary.json"));
+}
+
+TEST(Cli, SameSceneAndSeedGiveIdenticalSummary) {
+  const fs::path a = scratch("det_a"), b = scratch("det_b");
+  Json ja = run_sample("paper-2.00.json", a), jb = run_sample("paper-2.00.json", b);
+  ASSERT_TRUE(ja.contains("wall_time"));
+  ja.erase("wall_time");  // the one place that holds wall-clock figures
+  jb.erase("wall_time");
+  EXPECT_EQ(ja.dump(2), jb.dump(2));
+  // The file itself differs only inside "wall_time": cut it out textually and compare bytes.
+  const auto cut = [](std::string s) { return s.substr(0, s.find("\"wall_time\"")); };
+  EXPECT_EQ(cut(slurp(a / "summary.json")), cut(slurp(b / "summary.json")));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Cli, PaperSampleReproducesTheStudysTrends) {
+  const fs::path out = scratch("paper");
+  const Json s = run_sample("paper-2.00.json", out);
+  EXPECT_EQ(s["run"]["stones"], 277);
+  EXPECT_EQ(s["run"]["landed"].get<int>() + s["run"]["exited"].get<int>(), 277);
+  EXPECT_EQ(s["run"]["fidelity"]["coupling"], "one_way");
+  const auto& cls = s["classes"];
+  ASSERT_EQ(cls.size(), 5u);
+  const double counts[] = {39, 100, 100, 23, 15};
+  for (std::size_t i = 0; i < cls.size(); ++i) {
+    EXPECT_EQ(cls[i]["count"], counts[i]);
+    if (i == 0) continue;
+    // "In the same current, finer stones drift farther and take longer to settle."
+    EXPECT_LT(cls[i]["drift_x"]["mean"].get<double>(), cls[i - 1]["drift_x"]["mean"].get<double>());
+    EXPECT_LT(cls[i]["settling_time"]["mean"].get<double>(),
+              cls[i - 1]["settling_time"]["mean"].get<double>());
+  }
+  // Each class's drift lies below the quasi-steady U H / w_s of its mean fall height (spin-up
+  // lag) and above 60 % of it.
+  for (const auto& st : s["stones"]) {
+    if (st["status"] != "landed") continue;
+    const double fall = st["water_entry_point"][2].get<double>() - 0.5 * st["diameter"].get<double>();
+    const double limit = 2.0 * fall / st["terminal_speed"].get<double>();
+    EXPECT_LT(st["drift_x"].get<double>(), limit) << "stone " << st["id"];
+    EXPECT_GT(st["drift_x"].get<double>(), 0.6 * limit) << "stone " << st["id"];
+  }
+  // The report is complete: no unfilled placeholder, one table row per class, closed document.
+  const std::string html = slurp(out / "report.html");
+  EXPECT_EQ(html.find("{{"), std::string::npos);
+  EXPECT_NE(html.find("</html>"), std::string::npos);
+  EXPECT_NE(html.find("Bush et al. 2003"), std::string::npos);
+  // `riprap report DIR` rebuilds the same report from summary.json alone.
+  fs::remove(out / "report.html");
+  EXPECT_EQ(sh("report " + out.string()).code, 0);
+  EXPECT_EQ(slurp(out / "report.html"), html);
+  EXPECT_EQ(Json::parse(slurp(out / "status.json"))["state"], "done");
+  fs::remove_all(out);
+}
+
+TEST(Cli, DragOverrideChangesSettlingAsTheLawsTerminalSpeeds) {
+  // --set fluid.drag=koch_hill_cfdem: the study's law settles each stone slower; settling
+  // times scale close to the ratio of terminal speeds (ORACLES.md 4.6: 1.918 vs 1.221 m/s for
+  // a 0.075 m sphere, i.e. 1.57).
+  const fs::path a = scratch("sn"), b = scratch("kh");
+  const Json sn = run_sample("single-stone.json", a);
+  const Json kh = run_sample("single-stone.json", b, "--set fluid.drag=koch_hill_cfdem");
+  EXPECT_EQ(kh["scene"]["drag"], "koch_hill_cfdem");
+  const double w_ratio = sn["classes"][0]["terminal_speed"].get<double>() /
+                         kh["classes"][0]["terminal_speed"].get<double>();
+  const double t_ratio = kh["classes"][0]["settling_time"]["mean"].get<double>() /
+                         sn["classes"][0]["settling_time"]["mean"].get<double>();
+  EXPECT_NEAR(w_ratio, 1.918 / 1.221, 0.01);  // C_D 1.086 vs 0.44, at any size in Newton's regime
+  EXPECT_NEAR(t_ratio / w_ratio, 1.0, 0.1);
+  EXPECT_GT(kh["stones"][0]["drift_x"].get<double>(), sn["stones"][0]["drift_x"].get<double>());
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+}  // namespace
