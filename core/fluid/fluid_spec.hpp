@@ -72,7 +72,8 @@ struct FluidSpec {
   int piso_correctors = 2;
   double momentum_tolerance = 1e-5;  ///< normalised residual of each velocity component
   int momentum_max_sweeps = 5;
-  double divergence_max = 1e-3;  ///< guard: max over cells of |div(eps u)| dt / eps
+  bool reference_assembly = false;  ///< testing: boundary-aware momentum kernel on every node
+  double divergence_max = 1e-3;     ///< guard: max over cells of |div(eps u)| dt / eps
 };
 
 }  // namespace riprap::fluid

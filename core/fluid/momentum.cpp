@@ -139,6 +139,54 @@ void assemble_node(const MomentumInputs& in, const Strides& st, const std::array
   a.ab[q] = anb[4], a.at[q] = anb[5];
 }
 
+// Fast kernel for nodes two or more nodes away from every boundary when eps nu is uniform and
+// the transpose term is off (the common alpha = 1 laminar case): the same discretisation as
+// assemble_node with the boundary branches and the edge averages removed.
+template <int C>
+void assemble_row_fast(const MomentumInputs& in, const Strides& st, std::ptrdiff_t q,
+                       std::ptrdiff_t q_end, std::array<std::ptrdiff_t, 3> qd, Stencil7& a) {
+  const Grid& g = in.grid;
+  const FlowFields& f = in.f;
+  const double* u = f.u[C].data();
+  const double enu0 = in.enu[std::size_t(g.cells().id(0, 0, 0))];
+  const double idt = 1.0 / in.dt;
+  const bool lu = in.scheme == Convection::linear_upwind, up = in.scheme == Convection::upwind;
+  std::array<double, 3> diff, ih;
+  for (int d = 0; d < 3; ++d) ih[d] = 1.0 / g.h[d], diff[d] = enu0 * ih[d] * ih[d];
+  const auto corr = [&](std::ptrdiff_t p, std::ptrdiff_t sd, double fo) {
+    if (up) return 0.0;
+    if (fo >= 0.0) return lu ? 0.25 * (u[p + sd] - u[p - sd]) : 0.5 * (u[p + sd] - u[p]);
+    return lu ? 0.25 * (u[p] - u[p + 2 * sd]) : 0.5 * (u[p] - u[p + sd]);
+  };
+  for (; q < q_end; ++q, ++qd[0], ++qd[1], ++qd[2]) {
+    const double e0 = f.eps_f_old[C][q];
+    double ap = e0 * idt + f.k_f[C][q];
+    double b = e0 * u[q] * idt + f.src_f[C][q];
+    std::array<double, 6> anb;
+    for (int d = 0; d < 3; ++d) {
+      double fp, fm;  // fluxes in +d through the + and - faces, per unit volume
+      if (d == C) {
+        const double* F = f.flux[C].data();
+        fp = 0.5 * (F[q] + F[q + st.l[C]]) * ih[d];
+        fm = 0.5 * (F[q - st.l[C]] + F[q]) * ih[d];
+      } else {
+        const double* F = f.flux[d].data();
+        const std::ptrdiff_t x = qd[d], sdd = st.lat[d][d], sdc = st.lat[d][C];
+        fp = 0.5 * (F[x + sdd] + F[x + sdd - sdc]) * ih[d];
+        fm = 0.5 * (F[x] + F[x - sdc]) * ih[d];
+      }
+      const double ap_p = diff[d] + std::max(-fp, 0.0), ap_m = diff[d] + std::max(fm, 0.0);
+      anb[2 * d + 1] = ap_p, anb[2 * d] = ap_m;
+      ap += ap_p + ap_m;
+      const std::ptrdiff_t sd = st.l[d];
+      b -= fp * corr(q, sd, fp) + (-fm) * corr(q, -sd, -fm);
+    }
+    a.ap[q] = ap, a.b[q] = b;
+    a.aw[q] = anb[0], a.ae[q] = anb[1], a.as[q] = anb[2], a.an[q] = anb[3];
+    a.ab[q] = anb[4], a.at[q] = anb[5];
+  }
+}
+
 template <int C>
 void assemble(const MomentumInputs& in, Stencil7& a) {
   const Grid& g = in.grid;
@@ -149,10 +197,23 @@ void assemble(const MomentumInputs& in, Stencil7& a) {
     st.cell[e] = cells.stride(e);
     for (int d = 0; d < 3; ++d) st.lat[d][e] = g.lattice(d).stride(e);
   }
+  // interior range per direction for the fast kernel: two nodes from every boundary
+  std::array<int, 3> lo, hi;
+  for (int e = 0; e < 3; ++e) lo[e] = 2, hi[e] = (e == C) ? g.n[e] - 2 : g.n[e] - 3;
+  const bool fast = !in.transpose_term && !in.reference;
 #pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
   for (int k = 0; k < L.n[2]; ++k) {
     for (int j = 0; j < L.n[1]; ++j) {
+      const bool row_fast =
+          fast && k >= lo[2] && k <= hi[2] && j >= lo[1] && j <= hi[1] && lo[0] <= hi[0];
       for (int i = 0; i < L.n[0]; ++i) {
+        if (row_fast && i == lo[0]) {
+          const std::array<std::ptrdiff_t, 3> qd{g.lattice(0).id(i, j, k), g.lattice(1).id(i, j, k),
+                                                 g.lattice(2).id(i, j, k)};
+          assemble_row_fast<C>(in, st, L.id(i, j, k), L.id(hi[0] + 1, j, k), qd, a);
+          i = hi[0];
+          continue;
+        }
         const std::array<int, 3> n{i, j, k};
         const std::ptrdiff_t q = L.id(i, j, k);
         if (n[C] == 0 || n[C] == g.n[C]) {  // boundary-normal node: identity row

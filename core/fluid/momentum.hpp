@@ -16,6 +16,7 @@ struct MomentumInputs {
   double t_new = 0.0;  ///< time of the boundary values
   Convection scheme = Convection::linear_upwind;
   bool transpose_term = false;  ///< include div(eps nu (grad u^T - 2/3 div u I))
+  bool reference = false;       ///< generic kernel everywhere (tests compare the fast one)
 };
 
 /// Fill `a` (already sized to lattice c) with the momentum system of component c, pressure

@@ -199,7 +199,8 @@ StepStats FluidSolver::step(double dt) {
 
 // Steps 2-3: assemble eq. (1) per component, then a_P u = H(u) - c grad p^n by RB-GS sweeps.
 void FluidSolver::momentum_predictor(double dt, double t_new, StepStats& st) {
-  const MomentumInputs in{grid_, bc_, f_, enu_, dt, t_new, spec_.convection, transpose_term_};
+  const MomentumInputs in{
+      grid_, bc_, f_, enu_, dt, t_new, spec_.convection, transpose_term_, spec_.reference_assembly};
   for (int c = 0; c < 3; ++c) assemble_momentum(c, in, mom_[c]);
   for (int c = 0; c < 3; ++c) {
     add_pressure_gradient(c, -1.0);
@@ -239,7 +240,7 @@ void FluidSolver::piso_corrector(bool final_corrector, int n, double dt, StepSta
   for (int k = 0; k < grid_.n[2]; ++k)
     for (int j = 0; j < grid_.n[1]; ++j)
       for (int i = 0; i < grid_.n[0]; ++i) pwork_[cells.id(i, j, k)] = f_.p[cells.id(i, j, k)];
-  const SolveReport rep = psolver_.solve(peqn_, pwork_, !bc_.has_outlet(), final_corrector);
+  const SolveReport rep = psolver_.solve(peqn_, pwork_, !bc_.has_outlet(), final_corrector, n == 0);
   st.pressure[std::size_t(n)] = rep;
   st.pressure_iterations += rep.iterations;
   for (int k = 0; k < grid_.n[2]; ++k)

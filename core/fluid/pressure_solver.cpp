@@ -194,7 +194,7 @@ void PressureSolver::vcycle(std::size_t l, const std::vector<double>& rhs, std::
   }
   const Stencil7& a = op(l);
   std::fill(x.begin(), x.end(), 0.0);
-  for (int s = 0; s < spec_.pre_sweeps; ++s) rb_gauss_seidel(a, x, &rhs, false);
+  for (int s = 0; s < spec_.pre_sweeps; ++s) gauss_seidel(a, x, &rhs, false);
   residual(a, x, rhs, lv.r);
   Level& cl = levels_[l + 1];
   const Box& fb = a.box;
@@ -212,21 +212,23 @@ void PressureSolver::vcycle(std::size_t l, const std::vector<double>& rhs, std::
     for (int j = 0; j < fb.n[1]; ++j)
       for (int i = 0; i < fb.n[0]; ++i)
         x[fb.id(i, j, k)] += cl.x[cb.id(co[0] ? i / 2 : i, co[1] ? j / 2 : j, co[2] ? k / 2 : k)];
-  for (int s = 0; s < spec_.post_sweeps; ++s) rb_gauss_seidel(a, x, &rhs, true);
+  for (int s = 0; s < spec_.post_sweeps; ++s) gauss_seidel(a, x, &rhs, true);
 }
 
 SolveReport PressureSolver::solve(const Stencil7& a, std::vector<double>& x, bool singular,
-                                  bool final_corrector) {
+                                  bool final_corrector, bool rebuild) {
   fine_ = &a;
   singular_ = singular;
-  for (std::size_t l = 1; l < levels_.size(); ++l) build_coarse(l);
+  if (rebuild || !built_)
+    for (std::size_t l = 1; l < levels_.size(); ++l) build_coarse(l);
+  built_ = true;
   const Box& bx = a.box;
-  residual(a, x, a.b, r_);
+  double r0 = 0.0;
+  const double nf = norm_factor(a, x, &r0, &r_);
   if (singular) remove_mean(bx, r_);
-  const double nf = norm_factor(a, x);
   SolveReport rep;
   rep.norm_factor = nf;
-  rep.initial_residual = sum_abs(bx, r_) / nf;
+  rep.initial_residual = r0 / nf;
   const double target = final_corrector || spec_.rel_tol <= 0.0
                             ? spec_.tolerance
                             : std::max(spec_.tolerance, spec_.rel_tol * rep.initial_residual);

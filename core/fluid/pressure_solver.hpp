@@ -49,7 +49,10 @@ class PressureSolver {
   /// Solve a.ap x = ... for the system `a` on the fine box (x holds the initial guess; its
   /// ghost entries must be zero). `singular`: no Dirichlet face. `final_corrector` selects
   /// the tolerance set. Throws NumericalError if max_iterations pass without convergence.
-  SolveReport solve(const Stencil7& a, std::vector<double>& x, bool singular, bool final_corrector);
+  /// `rebuild`: recompute the coarse operators (false when only b changed since the last
+  /// call, as between the PISO correctors of one step).
+  SolveReport solve(const Stencil7& a, std::vector<double>& x, bool singular, bool final_corrector,
+                    bool rebuild = true);
   int levels() const { return int(levels_.size()); }
 
  private:
@@ -67,7 +70,7 @@ class PressureSolver {
   std::vector<Level> levels_;  ///< levels_[0] uses the caller's operator (fine_), no copy
   const Stencil7* fine_ = nullptr;
   std::vector<double> r_, z_, p_, q_;
-  bool singular_ = false;
+  bool singular_ = false, built_ = false;
 };
 
 /// Zero-mean projection over the real nodes of a padded vector.

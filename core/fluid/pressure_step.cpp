@@ -29,20 +29,29 @@ void FluidSolver::compute_hbya() {
     const std::vector<double>& u = f_.u[c];
     const std::ptrdiff_t sc = L.stride(c);
     const bool outlet = c == 0 && bc_.has_outlet();
+    const std::ptrdiff_t sx = L.sx(), sxy = L.sxy();
 #pragma omp parallel for collapse(2) schedule(static) if (L.real_size() > kParallelMinNodes)
     for (int k = 0; k < L.n[2]; ++k)
       for (int j = 0; j < L.n[1]; ++j) {
-        std::ptrdiff_t q = L.id(0, j, k);
-        for (int i = 0; i < L.n[0]; ++i, ++q) {
-          const std::array<int, 3> n{i, j, k};
-          if (n[c] == 0 || n[c] == grid_.n[c]) {
-            hb[q] = u[q], ra[q] = 0.0;
-          } else {
-            ra[q] = 1.0 / a.ap[q];
-            hb[q] = a.h_op(u, q) * ra[q];
-          }
+        const std::ptrdiff_t q0 = L.id(0, j, k);
+        for (std::ptrdiff_t q = q0; q < q0 + L.n[0]; ++q) {
+          const double inv = 1.0 / a.ap[q];
+          const double h = a.b[q] + a.aw[q] * u[q - 1] + a.ae[q] * u[q + 1] + a.as[q] * u[q - sx] +
+                           a.an[q] * u[q + sx] + a.ab[q] * u[q - sxy] + a.at[q] * u[q + sxy];
+          hb[q] = h * inv, ra[q] = inv;
         }
       }
+    // boundary-normal planes (identity rows): HbyA = the fixed value, rAU = 0
+    for (int side = 0; side < 2; ++side) {
+      std::array<int, 3> lo{0, 0, 0}, hi{L.n[0] - 1, L.n[1] - 1, L.n[2] - 1};
+      lo[c] = hi[c] = side ? grid_.n[c] : 0;
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int i = lo[0]; i <= hi[0]; ++i) {
+            const std::ptrdiff_t q = L.id(i, j, k);
+            hb[q] = u[q], ra[q] = 0.0;
+          }
+    }
     if (!outlet) continue;
     for (int k = 0; k < L.n[2]; ++k)
       for (int j = 0; j < L.n[1]; ++j) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <omp.h>
+
 namespace riprap::fluid {
 
 void Stencil7::resize(const Box& bx) {
@@ -12,14 +14,56 @@ void Stencil7::resize(const Box& bx) {
   for (std::size_t c = 0; c < m; ++c) ap[c] = 1.0;
 }
 
-void rb_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<double>* rhs,
-                     bool reverse) {
+namespace {
+
+// Lexicographic Gauss-Seidel, forward or backward: one pass over memory instead of the two a
+// red-black sweep needs; used when a single thread runs the loop.
+void lex_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<double>& bb,
+                      bool backward) {
+  const Box& bx = a.box;
+  const std::ptrdiff_t sx = bx.sx(), sxy = bx.sxy();
+  const double* ap = a.ap.data();
+  const double *aw = a.aw.data(), *ae = a.ae.data(), *as = a.as.data(), *an = a.an.data();
+  const double *ab = a.ab.data(), *at = a.at.data(), *b = bb.data();
+  double* xx = x.data();
+  const int nk = bx.n[2], nj = bx.n[1], ni = bx.n[0];
+  for (int kk = 0; kk < nk; ++kk) {
+    const int k = backward ? nk - 1 - kk : kk;
+    for (int jj = 0; jj < nj; ++jj) {
+      const int j = backward ? nj - 1 - jj : jj;
+      const std::ptrdiff_t c0 = bx.id(0, j, k);
+      if (!backward) {
+        for (std::ptrdiff_t c = c0; c < c0 + ni; ++c) {
+          // only the x[c - 1] term is on the loop-carried chain; the rest and 1/a_P are not
+          const double rest = b[c] + ae[c] * xx[c + 1] + as[c] * xx[c - sx] + an[c] * xx[c + sx] +
+                              ab[c] * xx[c - sxy] + at[c] * xx[c + sxy];
+          xx[c] = (rest + aw[c] * xx[c - 1]) * (1.0 / ap[c]);
+        }
+      } else {
+        for (std::ptrdiff_t c = c0 + ni - 1; c >= c0; --c) {
+          const double rest = b[c] + aw[c] * xx[c - 1] + as[c] * xx[c - sx] + an[c] * xx[c + sx] +
+                              ab[c] * xx[c - sxy] + at[c] * xx[c + sxy];
+          xx[c] = (rest + ae[c] * xx[c + 1]) * (1.0 / ap[c]);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<double>* rhs,
+                  bool reverse) {
   const Box& bx = a.box;
   const std::vector<double>& bb = rhs ? *rhs : a.b;
+  if ((bx.real_size() <= kParallelMinNodes || omp_get_max_threads() == 1)) {
+    lex_gauss_seidel(a, x, bb, reverse);
+    return;
+  }
   const std::ptrdiff_t sx = bx.sx(), sxy = bx.sxy();
   for (int pass = 0; pass < 2; ++pass) {
     const int colour = reverse ? 1 - pass : pass;
-#pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
+#pragma omp parallel for collapse(2) schedule(static)
     for (int k = 0; k < bx.n[2]; ++k) {
       for (int j = 0; j < bx.n[1]; ++j) {
         const int i0 = (colour + j + k) & 1;
@@ -37,7 +81,7 @@ void rb_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vecto
 void residual(const Stencil7& a, const std::vector<double>& x, const std::vector<double>& rhs,
               std::vector<double>& r) {
   const Box& bx = a.box;
-  r.assign(bx.padded_size(), 0.0);
+  if (r.size() != bx.padded_size()) r.assign(bx.padded_size(), 0.0);  // ghosts stay 0
 #pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
@@ -47,29 +91,32 @@ void residual(const Stencil7& a, const std::vector<double>& x, const std::vector
   }
 }
 
-double norm_factor(const Stencil7& a, const std::vector<double>& x) {
+double norm_factor(const Stencil7& a, const std::vector<double>& x, double* residual,
+                   std::vector<double>* r) {
   const Box& bx = a.box;
   double sum = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : sum) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
-      std::ptrdiff_t c = bx.id(0, j, k);
-      for (int i = 0; i < bx.n[0]; ++i, ++c) sum += x[c];
+      const std::ptrdiff_t c0 = bx.id(0, j, k);
+      for (std::ptrdiff_t c = c0; c < c0 + bx.n[0]; ++c) sum += x[c];
     }
   }
   const double mean = sum / double(bx.real_size());
-  double nf = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : nf) schedule(static) if (bx.real_size() > kParallelMinNodes)
+  double nf = 0.0, res = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : nf, res) schedule(static) if (bx.real_size() > kParallelMinNodes)
   for (int k = 0; k < bx.n[2]; ++k) {
     for (int j = 0; j < bx.n[1]; ++j) {
       std::ptrdiff_t c = bx.id(0, j, k);
       for (int i = 0; i < bx.n[0]; ++i, ++c) {
         const double row = a.ap[c] - (a.aw[c] + a.ae[c] + a.as[c] + a.an[c] + a.ab[c] + a.at[c]);
-        const double axbar = row * mean;
-        nf += std::abs(a.apply(x, c) - axbar) + std::abs(a.b[c] - axbar);
+        const double axbar = row * mean, ax = a.apply(x, c);
+        nf += std::abs(ax - axbar) + std::abs(a.b[c] - axbar);
+        res += std::abs(a.b[c] - ax);
+        if (r) (*r)[std::size_t(c)] = a.b[c] - ax;
       }
     }
   }
+  if (residual) *residual = res;
   return nf + 1e-20;
 }
 
@@ -88,11 +135,12 @@ double residual_l1(const Stencil7& a, const std::vector<double>& x) {
 
 int solve_gauss_seidel(const Stencil7& a, std::vector<double>& x, double tolerance, int max_sweeps,
                        double& final_residual) {
-  const double nf = norm_factor(a, x);
-  final_residual = residual_l1(a, x) / nf;
+  double r0 = 0.0;
+  const double nf = norm_factor(a, x, &r0);
+  final_residual = r0 / nf;
   int sweeps = 0;
   while (final_residual > tolerance && sweeps < max_sweeps) {
-    rb_gauss_seidel(a, x, nullptr, (sweeps & 1) != 0);
+    gauss_seidel(a, x, nullptr, (sweeps & 1) != 0);
     ++sweeps;
     final_residual = residual_l1(a, x) / nf;
   }

@@ -33,17 +33,22 @@ struct Stencil7 {
   }
 };
 
-/// One symmetric red-black Gauss-Seidel sweep pair (red, black; or black, red when reverse).
+/// One Gauss-Seidel sweep: red then black (black then red when reverse) when OpenMP runs it on
+/// several threads; lexicographic forward (backward when reverse) on one thread or a small
+/// box. Either way a forward sweep followed by a reverse one is symmetric.
 /// `rhs` overrides b when not null (used by multigrid on correction equations).
-void rb_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<double>* rhs,
-                     bool reverse);
+void gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<double>* rhs,
+                  bool reverse);
 
-/// r = rhs - A x on real nodes (ghost entries of r set to 0).
+/// r = rhs - A x on real nodes (r is sized on first use; its ghost entries are never written).
 void residual(const Stencil7& a, const std::vector<double>& x, const std::vector<double>& rhs,
               std::vector<double>& r);
 
-/// OpenFOAM normalisation factor of the system for the current x (see header comment).
-double norm_factor(const Stencil7& a, const std::vector<double>& x);
+/// OpenFOAM normalisation factor of the system for the current x (see header comment);
+/// `residual`, when given, receives |b - A x|_1 from the same pass, and `r` (sized to the
+/// box) the residual vector b - A x.
+double norm_factor(const Stencil7& a, const std::vector<double>& x, double* residual = nullptr,
+                   std::vector<double>* r = nullptr);
 
 /// Sum over real nodes of |b - A x|.
 double residual_l1(const Stencil7& a, const std::vector<double>& x);

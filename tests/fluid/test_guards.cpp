@@ -95,3 +95,40 @@ TEST(FluidSampling, TrilinearVelocityAndPressureGradient) {
 
 }  // namespace
 }  // namespace riprap::fluid
+
+namespace riprap::fluid {
+namespace {
+
+TEST(FluidKernels, FastInteriorKernelMatchesReferenceKernel) {
+  // A 3-D channel thick enough to have interior nodes: the fast momentum kernel and the
+  // boundary-aware reference kernel must give the same flow, for every convection scheme.
+  for (Convection scheme : {Convection::linear_upwind, Convection::central, Convection::upwind}) {
+    std::array<std::vector<double>, 2> ux;
+    for (int ref = 0; ref < 2; ++ref) {
+      FluidSpec s = test::box_spec(3.0, 2.0, 2.0, 0.25, 1e-3);
+      s.boundary.face[0] = FaceBc{BcType::inlet};
+      s.boundary.face[1] = FaceBc{BcType::outlet};
+      s.boundary.face[4] = FaceBc{BcType::no_slip};
+      s.current.mean_speed = 1.0;
+      s.convection = scheme;
+      s.reference_assembly = ref == 1;
+      FluidSolver fs(s);
+      fs.set_velocity([](const Vec3& x) { return Vec3(1.0, 0.1 * x.z(), 0.05 * x.x()); });
+      const Grid& g = fs.grid();
+      for (int k = 0; k < g.n[2]; ++k)
+        for (int j = 0; j < g.n[1]; ++j)
+          for (int i = 0; i < g.n[0]; ++i)
+            if (i > 4 && i < 8 && j > 2 && j < 6)
+              fs.sources().body_force[g.cell_index(i, j, k)] = Vec3(0.0, 0.0, -0.8);
+      for (int n = 0; n < 5; ++n) fs.step(0.05);
+      ux[std::size_t(ref)] = fs.fields().u[2];
+    }
+    double diff = 0.0;
+    for (std::size_t q = 0; q < ux[0].size(); ++q)
+      diff = std::max(diff, std::abs(ux[0][q] - ux[1][q]));
+    EXPECT_LT(diff, 1e-12) << "scheme " << int(scheme);
+  }
+}
+
+}  // namespace
+}  // namespace riprap::fluid
