@@ -23,9 +23,12 @@
 //     breaks the assumption of step 2: the outer step is rolled back and redone with every stone
 //     in contact mode (AdvanceStats::fallbacks counts this). So no contact is ever missed.
 //
-// Half-kick with semi-implicit drag (stable for h >> (m + m_a)/beta; it relaxes to
-// u_f + F/beta, the exact terminal velocity):
-//   v <- [(m + m_a) v + h/2 (F_contact + F_ext + beta u_f)] / (m + m_a + h/2 beta)
+// Half-kick with the drag integrated exactly over h/2 for frozen F, beta, u_f (exponential
+// integrator: L-stable for h >> (m + m_a)/beta, where it relaxes to the terminal velocity
+// u_f + F/beta; second order in kick-drift-kick form; the plain implicit-Euler half-kick is only
+// first order in the relaxation rate and lags a settling stone by ~h/4):
+//   v <- phi v + (1 - phi) u_f + (h/2) g / (m + m_a) (F_contact + F_ext),
+//   phi = exp(-x), g = (1 - phi)/x, x = (h/2) beta / (m + m_a)
 //   w <- w + h/2 (T_contact + T_ext) / I
 // Added mass multiplies the inertia for contact forces too (CFDEM `nve/sphere/addedMass`).
 //

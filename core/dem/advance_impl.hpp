@@ -10,15 +10,18 @@ namespace riprap::dem::detail {
 [[noreturn]] void non_finite_error(const Particles& p, std::size_t i, const char* what);
 [[noreturn]] void substep_error(const Particles& p, std::size_t i, double n, double limit);
 
-/// Velocity half-kick with semi-implicit drag (see dem/advance.hpp).
+/// Velocity half-kick with the drag integrated exactly over the half step (exponential
+/// integrator for m_e dv/dt = F + beta (u_f - v) with F, beta, u_f frozen; see dem/advance.hpp).
 inline void half_kick(Particles& p, const DemState& st, std::size_t i, const Vec3& fc,
                       const Vec3& tc, const ParticleLoad& l, double hh) {
   if (l.drag_coeff == 0.0 && l.added_mass == 0.0) {
     p.v[i] += (hh * st.inv_mass[i]) * (fc + l.force);
   } else {
-    const double me = p.mass[i] + l.added_mass;
-    p.v[i] = (me * p.v[i] + hh * (fc + l.force + l.drag_coeff * l.fluid_velocity)) *
-             (1.0 / (me + hh * l.drag_coeff));
+    const double me = p.mass[i] + l.added_mass, x = hh * l.drag_coeff / me;
+    const double one_minus_phi = -std::expm1(-x);                    // 1 - exp(-x)
+    const double g = x > 1e-12 ? one_minus_phi / x : 1.0 - 0.5 * x;  // (1 - exp(-x)) / x
+    p.v[i] = (1.0 - one_minus_phi) * p.v[i] + one_minus_phi * l.fluid_velocity +
+             (hh / me * g) * (fc + l.force);
   }
   p.omega[i] += (hh * st.inv_inertia[i]) * (tc + l.torque);
 }

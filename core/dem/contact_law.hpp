@@ -31,11 +31,15 @@ struct RollingNone {};
 /// Constant directional torque: tau_r = -mu_r (k_n d_n) R* w_hat (ORACLES 2.4).
 struct RollingCdt {
   double coefficient = 0.1;  ///< mu_r [-]
+  bool torsion = false;      ///< also resist spin about the normal (LIGGGHTS `torsionTorque`)
 };
 /// Elastic-plastic spring-dashpot (Ai et al. 2011): k_r = 2.25 k_n mu_r^2 R*^2, |M| <= mu_r R* F_n.
 struct RollingEpsd {
   double coefficient = 0.1;      ///< mu_r [-]
   double viscous_damping = 0.5;  ///< eta_r [-] (the study's "rotational damping" 0.5)
+  /// Also resist spin about the normal (LIGGGHTS `torsionTorque on`); off, a stone spinning
+  /// about the bed normal never stops.
+  bool torsion = false;
 };
 using RollingLaw = std::variant<RollingNone, RollingCdt, RollingEpsd>;
 
@@ -167,7 +171,7 @@ inline void rolling_torque(const RollingNone&, const ContactGeom&, ContactHistor
 inline void rolling_torque(const RollingCdt& r, const ContactGeom& g, ContactHistory&, double,
                            ContactForce& c) {
   Vec3 w = g.omega_i - g.omega_j;
-  w -= w.dot(g.n) * g.n;
+  if (!r.torsion) w -= w.dot(g.n) * g.n;
   const double wn = w.norm();
   if (wn <= 1e-300) return;
   const Vec3 tau = (-r.coefficient * c.kn * g.overlap * g.r_eff / wn) * w;
@@ -179,10 +183,10 @@ inline void rolling_torque(const RollingCdt& r, const ContactGeom& g, ContactHis
 inline void rolling_torque(const RollingEpsd& r, const ContactGeom& g, ContactHistory& h, double dt,
                            ContactForce& c) {
   Vec3 w = g.omega_i - g.omega_j;
-  w -= w.dot(g.n) * g.n;
+  if (!r.torsion) w -= w.dot(g.n) * g.n;
   const double kr = 2.25 * c.kn * r.coefficient * r.coefficient * g.r_eff * g.r_eff;
   h.rolling -= kr * dt * w;
-  h.rolling -= h.rolling.dot(g.n) * g.n;
+  if (!r.torsion) h.rolling -= h.rolling.dot(g.n) * g.n;
   const double m_max = r.coefficient * g.r_eff * std::abs(c.normal);
   const double m2 = h.rolling.squaredNorm();
   Vec3 tau;

@@ -1,6 +1,7 @@
 #include "dem/dem_model.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -14,6 +15,12 @@ BedPlane sloped_bed(double slope_deg) {
 }
 
 namespace {
+
+std::string fmt_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 void check_positive(double v, const char* key, const char* allowed) {
   if (!(v > 0.0) || !std::isfinite(v)) throw InputError(key, std::to_string(v), allowed);
@@ -75,9 +82,9 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
   if (!(m.skin > 0.0) && p.size() > 0)
     throw InputError("/contact/skin_fraction", std::to_string(spec.skin_fraction), "> 0");
   if (spec.time.dem_step > 0.0 && p.size() > 0 && spec.time.dem_step > m.rayleigh_min)
-    throw InputError("/time/dem_step", std::to_string(spec.time.dem_step),
-                     "<= " + std::to_string(m.rayleigh_min) +
-                         " s (Rayleigh time of the smallest stone, r = " + std::to_string(m.r_min) +
+    throw InputError("/time/dem_step", fmt_g(spec.time.dem_step),
+                     "<= " + fmt_g(m.rayleigh_min) +
+                         " s (Rayleigh time of the smallest stone, r = " + fmt_g(m.r_min) +
                          " m; 0 = automatic)");
   return m;
 }
