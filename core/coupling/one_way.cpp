@@ -85,6 +85,16 @@ Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged
          m_eff;
 }
 
+Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Vec3& x,
+                 const Vec3& v, double t) {
+  if (moving) return b.mass * (stone_acceleration(m, b, true, x, v, t) - m.gravity);
+  const double vol = sphere_volume(b.diameter), rho = m.water.density;
+  const Vec3 ur = m.current.velocity(x, t) - v;
+  const double beta = drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0});
+  return -rho * vol * m.gravity + beta * ur +
+         (1.0 + m.added_mass) * rho * vol * m.current.acceleration(x, t);
+}
+
 double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
                        const Vec3& v, double t) {
   if (!submerged) return std::numeric_limits<double>::infinity();

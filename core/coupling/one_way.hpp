@@ -80,6 +80,11 @@ struct StoneBody {
 /// Right-hand side of (1): acceleration of a stone at state (x, v), time t.
 Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
                         const Vec3& v, double t);
+/// Force the water exerts on a submerged stone [N]: buoyancy + drag + the pressure-gradient and
+/// added-mass terms of (1). For a moving stone this is m dv/dt - m g; for a stone held still
+/// (landed, moving = false) the added-mass reaction vanishes.
+Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Vec3& x,
+                 const Vec3& v, double t);
 /// Drag relaxation time tau_p of (1) at state (x, v) [s]; +inf in air.
 double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
                        const Vec3& v, double t);

@@ -107,8 +107,19 @@ void OneWaySimulation::record_frame() {
   f.time = t_;
   f.x = p_.x;
   f.v = p_.v;
+  f.omega = p_.omega;
   f.status.reserve(tracks_.size());
-  for (const auto& tr : tracks_) f.status.push_back(tr.status);
+  f.fluid_force.reserve(tracks_.size());
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const StoneTrack& tr = tracks_[i];
+    f.status.push_back(tr.status);
+    const bool in_water = tr.status != StoneStatus::pending && tr.submerged;
+    f.fluid_force.push_back(in_water ? fluid_force(model_, {2.0 * p_.radius[i], p_.mass[i]},
+                                                   tr.status == StoneStatus::moving, p_.x[i],
+                                                   p_.v[i], t_)
+                                     : Vec3::Zero());
+  }
+  f.contact_force.assign(tracks_.size(), Vec3::Zero());
   frames_.push_back(std::move(f));
 }
 

@@ -30,9 +30,12 @@ struct RunControls {
   double frame_interval = 0.05;  ///< [s] of simulated time between recorded frames
 };
 
+/// State of every stone at one output time (index = stone index of particles()).
 struct Frame {
   double time = 0.0;
-  std::vector<Vec3> x, v;
+  std::vector<Vec3> x, v, omega;
+  std::vector<Vec3> fluid_force;    ///< drag + buoyancy + pressure/added-mass terms [N]
+  std::vector<Vec3> contact_force;  ///< bed and stone contacts [N] (zero until DEM is wired in)
   std::vector<StoneStatus> status;
 };
 

@@ -69,6 +69,18 @@ TEST(OneWay, TerminalVelocityByIntegrationMatchesOracles46) {
   }
 }
 
+TEST(OneWay, FluidForceBalancesWeightAtTerminalSpeed) {
+  // At terminal speed the water carries the stone's whole weight; at rest on the bed in still
+  // water it carries only the buoyancy rho V g (Archimedes).
+  const OneWayModel m = still_water(100.0);
+  const StoneBody b = stone(0.3);
+  const Vec3 x(0, 0, 50), v(0, 0, -terminal_speed(m, b));
+  const Vec3 f = fluid_force(m, b, true, x, v, 0.0);
+  EXPECT_NEAR((f + b.mass * m.gravity).norm() / (b.mass * 9.81), 0.0, 1e-9);
+  const Vec3 rest = fluid_force(m, b, false, Vec3(0, 0, 0.15), Vec3::Zero(), 0.0);
+  EXPECT_NEAR(rest.z(), 1000.0 * sphere_volume(0.3) * 9.81, 1e-9);
+}
+
 TEST(OneWay, StokesSettlingMatchesAnalyticSolution) {
   // Linear (Stokes) drag: (m + C_a rho V) dw/dt = (m - rho V) g - 3 pi mu d w, from rest:
   //   z(t) = z0 - w_inf (t - tau (1 - exp(-t/tau))),  tau = (m + C_a rho V) / (3 pi mu d)
