@@ -14,10 +14,20 @@
 #include <cstdlib>
 #include <string>
 
+#include <time.h>
+
 #include "common/timer.hpp"
 #include "fluid/piso.hpp"
 
 using riprap::Vec3;
+
+// Process CPU seconds: what pisoFoam's ExecutionTime reports, and robust to other processes
+// sharing the cores (wall time is printed too).
+static double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 namespace fl = riprap::fluid;
 
 int main(int argc, char** argv) {
@@ -44,8 +54,6 @@ int main(int argc, char** argv) {
   s.pressure.rel_tol = 0.05;
   s.momentum_tolerance = 1e-5;
   s.momentum_max_sweeps = 5;
-  if (const char* sw = std::getenv("RIPRAP_MG_SWEEPS"))
-    s.pressure.pre_sweeps = s.pressure.post_sweeps = std::atoi(sw);
   if (dt_arg == "adaptive") {
     s.time.fixed_dt = 0.0;
     s.time.cfl_target = 0.8;
@@ -62,20 +70,27 @@ int main(int argc, char** argv) {
     for (int j = 0; j < g.n[1]; ++j)
       for (int i = 0; i < g.n[0]; ++i) {
         const Vec3 c = g.cell_centre(i, j, k);
-        if (c.x() > 6.5 && c.x() < 8.5 && c.y() > 4.0 && c.y() < 6.0) {
+        // boxToCell takes cell centres inside the box; on the 0.2 m grid the planes x = 6.5
+        // and 8.5 hold cell centres, which OpenFOAM's round-off puts partly in (its set has
+        // 7757 cells); we take them all (8250 cells), slightly more forcing than the peer.
+        const double e = 1e-9;
+        if (c.x() > 6.5 - e && c.x() < 8.5 + e && c.y() > 4.0 - e && c.y() < 6.0 + e) {
           fs.sources().body_force[g.cell_index(i, j, k)] = Vec3(0.0, 0.0, -0.81);
           ++plume_cells;
         }
       }
   const double t_setup = riprap::wall_seconds() - t_setup0;
-  double t_timed = 0.0, t_mom = 0.0, t_p = 0.0, cfl = 0.0, sim_timed = 0.0;
+  double cpu_timed = 0.0, t_timed = 0.0, t_mom = 0.0, t_p = 0.0, cfl = 0.0, sim_timed = 0.0;
   long p_iters = 0, mom_sweeps = 0;
   int timed = 0;
   for (int n = 1; n <= steps; ++n) {
+    const double c0 = cpu_seconds();
     const fl::StepStats st = fs.step();
+    const double c1 = cpu_seconds();
     cfl = std::max(cfl, st.cfl);
     if (n > 10) {
       t_timed += st.t_total, t_mom += st.t_momentum, t_p += st.t_pressure;
+      cpu_timed += c1 - c0;
       p_iters += st.pressure_iterations;
       mom_sweeps += st.momentum_sweeps;
       sim_timed += st.dt;
@@ -83,16 +98,18 @@ int main(int argc, char** argv) {
     }
   }
   const double cells = double(g.cell_count());
-  const double per_step = t_timed / std::max(timed, 1);
+  const double per_step = cpu_timed / std::max(timed, 1);
+  const double wall_per_step = t_timed / std::max(timed, 1);
   std::printf("riprap grid %dx%dx%d (%g m cells), plume cells %d, setup %.3f s\n", g.n[0], g.n[1],
               g.n[2], cell, plume_cells, t_setup);
   std::printf("  momentum sweeps %.2f\n", double(mom_sweeps) / timed);
-  std::printf("  per step: total %.5f s, momentum %.5f s, pressure %.5f s; p iterations %.2f\n",
-              per_step, t_mom / timed, t_p / timed, double(p_iters) / timed);
-  std::printf("  simulated %.4f s in the timed steps, wall per simulated second %.3f s\n",
-              sim_timed, t_timed / sim_timed);
+  std::printf("  per step: cpu %.5f s; wall %.5f s, of which momentum %.5f s, pressure %.5f s\n",
+              per_step, wall_per_step, t_mom / timed, t_p / timed);
+  std::printf("  p iterations per step %.2f\n", double(p_iters) / timed);
+  std::printf("  simulated %.4f s in the timed steps, cpu per simulated second %.3f s\n", sim_timed,
+              cpu_timed / sim_timed);
   std::printf(
-      "RESULT cells=%.0f steps=%d s_per_step=%.6f cell_steps_per_s=%.4g p_iter=%.2f "
+      "RESULT cells=%.0f steps=%d s_per_step=%.6f (cpu) cell_steps_per_s=%.4g p_iter=%.2f "
       "cfl_max=%.4f dt=%s\n",
       cells, timed, per_step, cells / per_step, double(p_iters) / timed, cfl, dt_arg.c_str());
   return 0;

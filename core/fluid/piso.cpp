@@ -57,6 +57,7 @@ FluidSolver::FluidSolver(const FluidSpec& spec)
                   &fb_cell_[2]})
     v->assign(cells.padded_size(), 0.0);
   peqn_.resize(cells);
+  peqn_.symmetric = true;  // the only Dirichlet link is on the high side (outlet, x_max)
   psolver_ = PressureSolver(cells, spec.pressure);
   pwork_.assign(cells.padded_size(), 0.0);
   const std::size_t n = grid_.cell_count();

@@ -100,6 +100,7 @@ PressureSolver::PressureSolver(const Box& cells, const PressureSolverSpec& spec)
     }
     if (!any) break;
     lv.a.resize(b);
+    lv.a.symmetric = true;  // Galerkin sums of a symmetric operator
     levels_.push_back(std::move(lv));
   }
   for (auto& lv : levels_) {

@@ -27,6 +27,9 @@ void lex_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vect
   const double *ab = a.ab.data(), *at = a.at.data(), *b = bb.data();
   double* xx = x.data();
   const int nk = bx.n[2], nj = bx.n[1], ni = bx.n[0];
+  // symmetric: read aw[c] as ae[c - 1], as[c] as an[c - sx], ab[c] as at[c - sxy]
+  std::ptrdiff_t ow = 0, os = 0, ob = 0;
+  if (a.symmetric) aw = ae, as = an, ab = at, ow = -1, os = -sx, ob = -sxy;
   for (int kk = 0; kk < nk; ++kk) {
     const int k = backward ? nk - 1 - kk : kk;
     for (int jj = 0; jj < nj; ++jj) {
@@ -35,14 +38,14 @@ void lex_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vect
       if (!backward) {
         for (std::ptrdiff_t c = c0; c < c0 + ni; ++c) {
           // only the x[c - 1] term is on the loop-carried chain; the rest and 1/a_P are not
-          const double rest = b[c] + ae[c] * xx[c + 1] + as[c] * xx[c - sx] + an[c] * xx[c + sx] +
-                              ab[c] * xx[c - sxy] + at[c] * xx[c + sxy];
-          xx[c] = (rest + aw[c] * xx[c - 1]) * (1.0 / ap[c]);
+          const double rest = b[c] + ae[c] * xx[c + 1] + as[c + os] * xx[c - sx] +
+                              an[c] * xx[c + sx] + ab[c + ob] * xx[c - sxy] + at[c] * xx[c + sxy];
+          xx[c] = (rest + aw[c + ow] * xx[c - 1]) * (1.0 / ap[c]);
         }
       } else {
         for (std::ptrdiff_t c = c0 + ni - 1; c >= c0; --c) {
-          const double rest = b[c] + aw[c] * xx[c - 1] + as[c] * xx[c - sx] + an[c] * xx[c + sx] +
-                              ab[c] * xx[c - sxy] + at[c] * xx[c + sxy];
+          const double rest = b[c] + aw[c + ow] * xx[c - 1] + as[c + os] * xx[c - sx] +
+                              an[c] * xx[c + sx] + ab[c + ob] * xx[c - sxy] + at[c] * xx[c + sxy];
           xx[c] = (rest + ae[c] * xx[c + 1]) * (1.0 / ap[c]);
         }
       }
@@ -56,7 +59,7 @@ void gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<d
                   bool reverse) {
   const Box& bx = a.box;
   const std::vector<double>& bb = rhs ? *rhs : a.b;
-  if ((bx.real_size() <= kParallelMinNodes || omp_get_max_threads() == 1)) {
+  if (bx.real_size() <= kParallelMinNodes || omp_get_max_threads() == 1) {
     lex_gauss_seidel(a, x, bb, reverse);
     return;
   }

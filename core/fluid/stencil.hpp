@@ -19,6 +19,10 @@ namespace riprap::fluid {
 struct Stencil7 {
   Box box;
   std::vector<double> ap, aw, ae, as, an, ab, at, b;  ///< padded, per node
+  /// aw, as, ab equal ae, an, at of the previous node (a symmetric operator whose low-side
+  /// boundary links are zero, like the pressure equation): Gauss-Seidel then reads three
+  /// coefficient arrays fewer.
+  bool symmetric = false;
 
   void resize(const Box& bx);
   /// (A x)_P = a_P x_P - sum a_nb x_nb at one node.

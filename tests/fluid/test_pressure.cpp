@@ -24,6 +24,7 @@ Stencil7 laplacian(int n, bool neumann_only) {
   Stencil7 a;
   const Box box{{n, n, n}};
   a.resize(box);
+  a.symmetric = true;
   const double h = 1.0 / n, k = 1.0 / (h * h);
   for (int kk = 0; kk < n; ++kk)
     for (int j = 0; j < n; ++j)
