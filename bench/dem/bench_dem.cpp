@@ -219,7 +219,8 @@ int main(int argc, char** argv) {
   if (!lmp) std::printf("lmp not found (or --no-lammps): riprap figures only\n");
   std::printf(
       "physics: Hertz + Mindlin history, e 0.3 (riprap: LIGGGHTS beta(e) damping; LAMMPS: "
-      "Tsuji), mu 0.5, g' 6.108, dt 9.72e-6 s fixed, skin 0.02 m, 1 core\n");
+      "Tsuji), mu 0.5 (both cap spring + damping), same-material walls, g' 6.108, dt 9.72e-6 s "
+      "fixed, skin 0.02 m, every sphere every step, 1 core\n");
   if (o.only != "b")
     workload(o, "DEM-A", "a_cluster277.data", "in.a_cluster277.lmp", 3.0, o.steps_a, lmp);
   if (o.only != "a")

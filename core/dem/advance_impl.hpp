@@ -61,8 +61,9 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
   double v_max = 0.0;
   for (auto i : st.members) {
     const ParticleLoad& l = st.load[i];
-    const Vec3 a = (l.force + st.force[i] + l.drag_coeff * (l.fluid_velocity - p.v[i])) /
-                   (p.mass[i] + l.added_mass);
+    // External loads only: contacts redistribute the approach speed, they do not raise it.
+    const Vec3 a =
+        (l.force + l.drag_coeff * (l.fluid_velocity - p.v[i])) / (p.mass[i] + l.added_mass);
     v_max = std::max(v_max, p.v[i].norm() + a.norm() * dt_outer);
   }
   const double dtc = contact_step(m, st, p, 2.0 * v_max);

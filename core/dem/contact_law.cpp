@@ -64,6 +64,8 @@ HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial&
   law.friction = spec.friction;
   law.limit_force = spec.limit_force;
   law.limit_total = spec.limit_total;
+  law.damp_n = -2.0 * kSqrt5over6 * law.beta * std::sqrt(2.0 * law.youngs_eff);
+  law.damp_t = -2.0 * kSqrt5over6 * law.beta * std::sqrt(8.0 * law.shear_eff);
   return law;
 }
 

@@ -65,6 +65,8 @@ struct HertzMindlin {
   double friction = 0.0;    ///< mu [-]
   bool limit_force = false;
   bool limit_total = false;
+  double damp_n = 0.0;  ///< -2 sqrt(5/6) beta sqrt(2 Y*): g_n = damp_n (m* sqrt(R* d_n))^(1/2)
+  double damp_t = 0.0;  ///< -2 sqrt(5/6) beta sqrt(8 G*)
 };
 using ContactLaw = std::variant<HertzMindlin>;
 
@@ -127,8 +129,9 @@ inline constexpr double kSqrt5over6 = 0.912870929175276855;
                                                          double dt) {
   const double sqrt_rd = std::sqrt(g.r_eff * g.overlap);
   const double kn = (4.0 / 3.0) * law.youngs_eff * sqrt_rd;
-  const double sn = 2.0 * law.youngs_eff * sqrt_rd;
-  const double gamma_n = -2.0 * kSqrt5over6 * law.beta * std::sqrt(sn * g.m_eff);
+  // g_n = -2 sqrt(5/6) beta sqrt(S_n m*), S_n = 2 Y* sqrt(R* d_n); g_t likewise with S_t.
+  const double root = std::sqrt(sqrt_rd * g.m_eff);
+  const double gamma_n = law.damp_n * root;
   const double vn = g.v_rel.dot(g.n);
   double fn = kn * g.overlap - gamma_n * vn;
   if (law.limit_force && fn < 0.0) fn = 0.0;
@@ -138,7 +141,7 @@ inline constexpr double kSqrt5over6 = 0.912870929175276855;
   h.shear += vt * dt;
   h.shear -= h.shear.dot(g.n) * g.n;  // rotate the history into the current tangent plane
   const double kt = 8.0 * law.shear_eff * sqrt_rd;
-  const double gamma_t = -2.0 * kSqrt5over6 * law.beta * std::sqrt(kt * g.m_eff);
+  const double gamma_t = law.damp_t * root;
   Vec3 ft = -kt * h.shear;
   const double ft_max = law.friction * std::abs(fn);
   bool sliding = false;
