@@ -2,3 +2,16 @@
 # mutates it.
 add_library(riprap_io STATIC summary.cpp)
 target_link_libraries(riprap_io PUBLIC riprap_scene nlohmann_json::nlohmann_json PRIVATE riprap_warnings)
+
+# The VTK time series and results.h5 (docs/outputs.md). A library of its own so that binaries
+# that never write these files (most test binaries, the scene checker) neither link VTK and HDF5
+# nor pay VTK's start-up; only the run command and the io tests link it.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+# FindHDF5's C component probes with a C compile; no C sources are built here.
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+add_library(riprap_io_files STATIC run_files.cpp vtk_files.cpp hdf5_files.cpp)
+target_link_libraries(riprap_io_files PUBLIC riprap_io
+                      PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML HDF5::HDF5
+                              riprap_warnings)
+vtk_module_autoinit(TARGETS riprap_io_files MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

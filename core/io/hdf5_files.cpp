@@ -1,0 +1,312 @@
+#include "io/hdf5_files.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "io/vtk_files.hpp"
+
+namespace riprap::io {
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "HistoryWriter passes hid_t as int64_t");
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Owns one HDF5 id and closes it with the matching H5?close.
+class Id {
+ public:
+  Id(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
+    if (id_ < 0) throw std::runtime_error("HDF5: cannot " + what);
+  }
+  ~Id() {
+    if (id_ >= 0) close_(id_);
+  }
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+void check(herr_t r, const std::string& what) {
+  if (r < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+Id string_type() {
+  Id t(H5Tcopy(H5T_C_S1), H5Tclose, "copy the string type");
+  check(H5Tset_size(t, H5T_VARIABLE), "make a variable-length string type");
+  check(H5Tset_cset(t, H5T_CSET_UTF8), "set UTF-8");
+  return t;
+}
+
+/// The status enum (uint8): the codes of io::status_code().
+Id status_type() {
+  Id t(H5Tenum_create(H5T_NATIVE_UINT8), H5Tclose, "create the status enum");
+  for (std::int32_t c = 0; c <= 3; ++c) {
+    const auto v = static_cast<std::uint8_t>(c);
+    check(H5Tenum_insert(t, status_code_name(c), &v), "insert a status name");
+  }
+  return t;
+}
+
+void attr_string(hid_t obj, const char* name, const std::string& value) {
+  Id t = string_type();
+  Id space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
+  Id a(H5Acreate2(obj, name, t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+       std::string("create attribute ") + name);
+  const char* s = value.c_str();
+  check(H5Awrite(a, t, &s), std::string("write attribute ") + name);
+}
+
+template <class T>
+void attr_scalar(hid_t obj, const char* name, hid_t mem_type, T value) {
+  Id space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
+  Id a(H5Acreate2(obj, name, mem_type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+       std::string("create attribute ") + name);
+  check(H5Awrite(a, mem_type, &value), std::string("write attribute ") + name);
+}
+
+/// A small contiguous dataset written in one go; file type = memory type (native, little-endian
+/// on every platform we build for).
+template <class T>
+void dataset(hid_t loc, const char* name, hid_t type, const std::vector<hsize_t>& dims,
+             const std::vector<T>& data, const char* units = nullptr) {
+  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
+           "create a dataspace");
+  Id d(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+       std::string("create dataset ") + name);
+  if (!data.empty())
+    check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
+          std::string("write dataset ") + name);
+  if (units) attr_string(d, "units", units);
+}
+
+void vec3_dataset(hid_t loc, const char* name, const std::vector<Vec3>& v, const char* units) {
+  std::vector<double> flat;
+  flat.reserve(3 * v.size());
+  for (const Vec3& e : v) flat.insert(flat.end(), {e.x(), e.y(), e.z()});
+  dataset(loc, name, H5T_NATIVE_DOUBLE, {v.size(), 3}, flat, units);
+}
+
+void write_stones(hid_t file, const coupling::OneWaySimulation& sim) {
+  const dem::Particles& p = sim.particles();
+  const auto& tr = sim.tracks();
+  const std::size_t n = p.size();
+  Id g(H5Gcreate2(file, "stones", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+       "create /stones");
+  std::vector<double> diameter(n), density(n), release_t(n), entry_t(n), landing_t(n), rest_t(n),
+      exit_t(n);
+  std::vector<Vec3> release_x(n), entry_x(n), landing_x(n), landing_v(n), exit_x(n);
+  std::vector<std::uint8_t> status(n);
+  std::vector<std::int64_t> steps(n);
+  const Vec3 none(kNaN, kNaN, kNaN);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& t = tr[i];
+    const bool landed = t.status == coupling::StoneStatus::landed;
+    const bool exited = t.status == coupling::StoneStatus::exited;
+    diameter[i] = 2.0 * p.radius[i];
+    density[i] = p.mass[i] / (std::numbers::pi / 6.0 * diameter[i] * diameter[i] * diameter[i]);
+    release_t[i] = t.release_time;
+    release_x[i] = t.release_point;
+    entry_t[i] = t.entered ? t.entry_time : kNaN;
+    entry_x[i] = t.entered ? t.entry_point : none;
+    landing_t[i] = landed ? t.landing_time : kNaN;
+    landing_x[i] = landed ? t.landing_point : none;
+    landing_v[i] = landed ? t.landing_velocity : none;
+    rest_t[i] = landed ? t.rest_time : kNaN;
+    exit_t[i] = exited ? t.exit_time : kNaN;
+    exit_x[i] = exited ? t.exit_point : none;
+    status[i] = static_cast<std::uint8_t>(status_code(t.status));
+    steps[i] = t.steps;
+  }
+  const std::vector<hsize_t> dn{n};
+  dataset(g, "id", H5T_NATIVE_INT64, dn, p.id);
+  dataset(g, "class", H5T_NATIVE_INT, dn, p.cls);
+  dataset(g, "diameter", H5T_NATIVE_DOUBLE, dn, diameter, "m");
+  dataset(g, "mass", H5T_NATIVE_DOUBLE, dn, p.mass, "kg");
+  dataset(g, "density", H5T_NATIVE_DOUBLE, dn, density, "kg m-3");
+  dataset(g, "status", status_type(), dn, status);
+  dataset(g, "steps", H5T_NATIVE_INT64, dn, steps);
+  dataset(g, "release_time", H5T_NATIVE_DOUBLE, dn, release_t, "s");
+  vec3_dataset(g, "release_point", release_x, "m");
+  dataset(g, "entry_time", H5T_NATIVE_DOUBLE, dn, entry_t, "s");
+  vec3_dataset(g, "entry_point", entry_x, "m");
+  dataset(g, "landing_time", H5T_NATIVE_DOUBLE, dn, landing_t, "s");
+  vec3_dataset(g, "landing_point", landing_x, "m");
+  vec3_dataset(g, "landing_velocity", landing_v, "m s-1");
+  dataset(g, "rest_time", H5T_NATIVE_DOUBLE, dn, rest_t, "s");
+  dataset(g, "exit_time", H5T_NATIVE_DOUBLE, dn, exit_t, "s");
+  vec3_dataset(g, "exit_point", exit_x, "m");
+}
+
+void write_run(hid_t file, const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+  Id g(H5Gcreate2(file, "run", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create /run");
+  attr_string(g, "version", RIPRAP_VERSION);
+  attr_scalar<std::int64_t>(g, "steps", H5T_NATIVE_INT64, sim.steps());
+  attr_scalar<double>(g, "simulated_time", H5T_NATIVE_DOUBLE, sim.time());
+  attr_scalar<std::int64_t>(g, "frames", H5T_NATIVE_INT64,
+                            static_cast<std::int64_t>(sim.frames().size()));
+  attr_scalar<std::int64_t>(g, "stones", H5T_NATIVE_INT64,
+                            static_cast<std::int64_t>(sim.particles().size()));
+  attr_scalar<double>(g, "frame_interval", H5T_NATIVE_DOUBLE, 1.0 / sc.output.frames_per_second);
+  attr_string(g, "end", sc.time.auto_end ? "auto" : "fixed");
+  attr_string(g, "finished", sim.finished() ? "yes" : "no");
+}
+
+}  // namespace
+
+// ---- HistoryWriter ----------------------------------------------------------------------------
+
+struct HistoryWriter::Impl {
+  Id group;
+  Id time, position, velocity, angular_velocity, fluid_force, contact_force, status;
+  Id status_t;
+};
+
+namespace {
+
+/// A chunked, shuffled, deflated dataset of shape [0, tail...], unlimited along axis 0.
+Id extensible(hid_t loc, const char* name, hid_t type, std::vector<hsize_t> tail,
+              hsize_t frames_per_chunk, const char* units) {
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{frames_per_chunk};
+  for (hsize_t t : tail) {
+    dims.push_back(t);
+    maxdims.push_back(t);
+    chunk.push_back(std::max<hsize_t>(t, 1));
+  }
+  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()), H5Sclose,
+           "create an extensible dataspace");
+  Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create a dataset property list");
+  check(H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()), "set the chunk size");
+  check(H5Pset_shuffle(dcpl), "set the shuffle filter");
+  check(H5Pset_deflate(dcpl, 4), "set the deflate filter");
+  Id d(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+       std::string("create dataset /history/") + name);
+  if (units) attr_string(d, "units", units);
+  return d;
+}
+
+/// Grows d by k frames along axis 0 and writes data (k x row values) into the new rows.
+void append_rows(hid_t d, hid_t type, hsize_t k, const void* data, const char* what) {
+  Id old_space(H5Dget_space(d), H5Sclose, "get a dataspace");
+  const int rank = H5Sget_simple_extent_ndims(old_space);
+  std::array<hsize_t, 3> dims{}, start{}, count{};
+  check(H5Sget_simple_extent_dims(old_space, dims.data(), nullptr), "read dataset dims");
+  const hsize_t nf = dims[0];
+  dims[0] = nf + k;
+  check(H5Dset_extent(d, dims.data()), std::string("extend /history/") + what);
+  Id space(H5Dget_space(d), H5Sclose, "get a dataspace");
+  count = dims;
+  count[0] = k;
+  start[0] = nf;
+  check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+        "select rows");
+  Id mem(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, "create a memory space");
+  check(H5Dwrite(d, type, mem, space, H5P_DEFAULT, data), std::string("write /history/") + what);
+}
+
+}  // namespace
+
+HistoryWriter::HistoryWriter(std::int64_t file, std::size_t n, std::size_t frames_per_chunk)
+    : n_(n) {
+  if (frames_per_chunk == 0)
+    frames_per_chunk =
+        std::clamp<std::size_t>((256u << 10) / (24 * std::max<std::size_t>(n, 1)), 1, 1024);
+  const auto c = static_cast<hsize_t>(frames_per_chunk);
+  Id g(H5Gcreate2(file, "history", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+       "create /history");
+  Id st = status_type();
+  auto v3 = [&](const char* name, const char* units) {
+    return extensible(g, name, H5T_NATIVE_DOUBLE, {n, 3}, c, units);
+  };
+  Id time = extensible(g, "time", H5T_NATIVE_DOUBLE, {}, c, "s");
+  Id position = v3("position", "m"), velocity = v3("velocity", "m s-1");
+  Id omega = v3("angular_velocity", "rad s-1");
+  Id fluid = v3("fluid_force", "N"), contact = v3("contact_force", "N");
+  Id status = extensible(g, "status", st, {n}, c, nullptr);
+  impl_.reset(new Impl{std::move(g), std::move(time), std::move(position), std::move(velocity),
+                       std::move(omega), std::move(fluid), std::move(contact), std::move(status),
+                       std::move(st)});
+}
+
+HistoryWriter::~HistoryWriter() = default;
+
+void HistoryWriter::append(std::span<const coupling::Frame> frames) {
+  if (frames.empty()) return;
+  const std::size_t k = frames.size();
+  std::vector<double> t(k), buf(k * n_ * 3);
+  std::vector<std::uint8_t> st(k * n_);
+  for (std::size_t f = 0; f < k; ++f) {
+    t[f] = frames[f].time;
+    if (frames[f].x.size() != n_ || frames[f].status.size() != n_)
+      throw std::logic_error("HistoryWriter: frame does not hold one entry per stone");
+    for (std::size_t i = 0; i < n_; ++i)
+      st[f * n_ + i] = static_cast<std::uint8_t>(status_code(frames[f].status[i]));
+  }
+  auto write_vec3 = [&](const Id& d, std::vector<Vec3> coupling::Frame::*field, const char* name) {
+    for (std::size_t f = 0; f < k; ++f) {
+      const std::vector<Vec3>& v = frames[f].*field;
+      if (v.size() != n_) throw std::logic_error(std::string("HistoryWriter: bad ") + name);
+      double* out = buf.data() + f * n_ * 3;
+      for (std::size_t i = 0; i < n_; ++i) {
+        out[3 * i + 0] = v[i].x();
+        out[3 * i + 1] = v[i].y();
+        out[3 * i + 2] = v[i].z();
+      }
+    }
+    append_rows(d, H5T_NATIVE_DOUBLE, k, buf.data(), name);
+  };
+  append_rows(impl_->time, H5T_NATIVE_DOUBLE, k, t.data(), "time");
+  write_vec3(impl_->position, &coupling::Frame::x, "position");
+  write_vec3(impl_->velocity, &coupling::Frame::v, "velocity");
+  write_vec3(impl_->angular_velocity, &coupling::Frame::omega, "angular_velocity");
+  write_vec3(impl_->fluid_force, &coupling::Frame::fluid_force, "fluid_force");
+  write_vec3(impl_->contact_force, &coupling::Frame::contact_force, "contact_force");
+  append_rows(impl_->status, impl_->status_t, k, st.data(), "status");
+  nf_ += k;
+}
+
+// ---- the whole file -----------------------------------------------------------------------------
+
+void write_results_h5(const fs::path& path, const scene::Scene& sc,
+                      const coupling::OneWaySimulation& sim) {
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0)
+    throw std::runtime_error("HDF5: this HDF5 library has no deflate filter");
+  const fs::path tmp = path.string() + ".tmp";
+  try {
+    Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+            "create " + tmp.string());
+    attr_string(file, "riprap_version", RIPRAP_VERSION);
+    attr_scalar<int>(file, "layout_version", H5T_NATIVE_INT, kResultsLayoutVersion);
+    attr_string(file, "scene_name", sc.name);
+    attr_string(file, "scene_json", sc.resolved_json);
+    write_run(file, sc, sim);
+    write_stones(file, sim);
+    HistoryWriter history(file, sim.particles().size());
+    const auto& frames = sim.frames();
+    constexpr std::size_t kBlock = 64;  // frames per append: bounded buffer, few extents
+    for (std::size_t f = 0; f < frames.size(); f += kBlock)
+      history.append(std::span(frames).subspan(f, std::min(kBlock, frames.size() - f)));
+    check(H5Fflush(file, H5F_SCOPE_LOCAL), "flush " + tmp.string());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace riprap::io

@@ -1,0 +1,55 @@
+#pragma once
+// results.h5: the record of a run (HDF5 1.10 C API, serial). Layout, names and units are the
+// contract documented in docs/outputs.md; in short
+//   /                 attributes riprap_version, layout_version, scene_name, scene_json
+//   /run              attributes version, steps, simulated_time, frames, stones, frame_interval,
+//                     end
+//   /stones/*         per stone [n] or [n,3]: id, class, diameter, mass, density, status,
+//                     release/entry/landing/rest/exit times and points (NaN where there is none)
+//   /history/*        at frame cadence: time [nf], position/velocity/angular_velocity/
+//                     fluid_force/contact_force [nf,n,3], status [nf,n]; chunked, shuffle +
+//                     deflate, unlimited along the frame axis
+// Status is an HDF5 enum over uint8 (pending 0, in_flight 1, landed 2, exited 3), the codes of
+// io::status_code(). The file is written under a temporary name and renamed when complete.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "coupling/simulation.hpp"
+#include "dem/particles.hpp"
+#include "scene/scene.hpp"
+
+namespace riprap::io {
+
+/// Layout version stored in the root attribute layout_version; bump on any incompatible change.
+inline constexpr int kResultsLayoutVersion = 1;
+
+/// Writes results.h5-style output of a finished (or stopped) run to path.
+void write_results_h5(const std::filesystem::path& path, const scene::Scene& scene,
+                      const coupling::OneWaySimulation& sim);
+
+/// The /history group of an open file: datasets created empty (frame axis unlimited) and grown by
+/// append(), so a run can stream frames as it goes. Holds HDF5 ids; not copyable.
+class HistoryWriter {
+ public:
+  /// Creates /history in the file `file` (an HDF5 hid_t) for n stones. frames_per_chunk: chunk
+  /// length along the frame axis (0: chosen for ~256 KiB chunks).
+  HistoryWriter(std::int64_t file, std::size_t n, std::size_t frames_per_chunk = 0);
+  ~HistoryWriter();
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+
+  /// Appends frames (each with one entry per stone) at the end of every dataset.
+  void append(std::span<const coupling::Frame> frames);
+  std::size_t frames() const { return nf_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t n_, nf_ = 0;
+};
+
+}  // namespace riprap::io
