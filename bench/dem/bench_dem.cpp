@@ -3,7 +3,7 @@
 // the same invocation, interleaved, when it is installed. Prints particle-steps/s and ratios.
 //
 //   bench_dem PEERS_DIR [--work DIR] [--repeats N] [--steps-a N] [--steps-b N] [--no-lammps]
-//             [--only a|b]
+//             [--only a|b|w]
 //
 // PEERS_DIR is shared/bench/peers/dem (the repo's ../shared/...). The decks, gen_particles.py
 // and b_pile20k.data.gz are copied / unpacked into the work directory (default
@@ -182,6 +182,72 @@ void workload(const Options& o, const char* name, const std::string& data, const
   std::printf("\n");
 }
 
+/// Quadratic drag in still water (C_D = 0.44, Newton regime), buoyancy, added mass 0.5.
+struct StillWater {
+  const Particles* p;
+  ParticleLoad operator()(std::size_t i, const Vec3&, const Vec3& v, double) const {
+    const double r = p->radius[i], vol = 4.0 / 3.0 * kPi * r * r * r;
+    ParticleLoad l;
+    l.force = Vec3(0, 0, -9.81 * (p->mass[i] - 1000.0 * vol));
+    l.drag_coeff = 0.5 * 1000.0 * 0.44 * kPi * r * r * v.norm();
+    l.added_mass = 0.5 * 1000.0 * vol;
+    return l;
+  }
+};
+
+/// DEM-W (riprap only): the DEM-A stones spread 3x horizontally and 4x vertically (solid
+/// fraction 0.005, bottom 10 m above the bed) sinking in still water until the last one lands,
+/// with automatic steps, once with free-flight sub-cycling and once with every stone on contact
+/// steps; prints cost and the landing differences between the two.
+void sub_cycling_workload(const Options& o) {
+  struct Run {
+    double wall = 0;
+    std::int64_t psteps = 0;
+    std::vector<double> t_land;
+    std::vector<Vec3> x_land;
+  };
+  const auto run = [&](bool free_flight) {
+    Particles p = read_lammps_data(o.work + "/a_cluster277.data");
+    for (auto& x : p.x) x = Vec3(3.0 * x.x(), 3.0 * x.y(), 10.0 + 4.0 * (x.z() - 1.5));
+    DemSpec s = deck_spec(3.0);
+    s.time.dem_step = 0.0;
+    s.time.free_flight = free_flight;
+    const DemModel m = make_dem_model(s, p);
+    DemState st;
+    Run r;
+    {
+      ScopedTimer timer(r.wall);
+      for (int k = 0; k < 2000; ++k) {  // 10 s at the 5 ms coupling step
+        r.psteps += advance(m, st, p, 5e-3, StillWater{&p}).particle_steps;
+        bool all = true;
+        for (double t : st.landing_time) all = all && !std::isnan(t);
+        if (all) break;
+      }
+    }
+    r.t_land = st.landing_time;
+    r.x_land = st.landing_position;
+    return r;
+  };
+  const Run a = run(true), b = run(false);
+  std::vector<double> dts, dxs;
+  double t_last = 0;
+  for (std::size_t i = 0; i < a.t_land.size(); ++i) {
+    if (std::isnan(a.t_land[i]) || std::isnan(b.t_land[i])) continue;
+    dts.push_back(std::abs(a.t_land[i] - b.t_land[i]));
+    dxs.push_back((a.x_land[i] - b.x_land[i]).norm());
+    t_last = std::max(t_last, b.t_land[i]);
+  }
+  const double dt_max = dts.empty() ? -1 : *std::max_element(dts.begin(), dts.end());
+  const double dx_max = dxs.empty() ? -1 : *std::max_element(dxs.begin(), dxs.end());
+  std::printf(
+      "RESULT DEM-W 277 spread stones sinking in still water to the last landing (%.2f s): "
+      "sub-cycled %.3f s wall, %.3e particle-steps | all contact steps %.3f s, %.3e "
+      "particle-steps | speed-up %.1fx | %zu landed in both; landing difference median %.2e s "
+      "%.2e m, max %.2e s %.2e m\n",
+      t_last, a.wall, static_cast<double>(a.psteps), b.wall, static_cast<double>(b.psteps),
+      b.wall / a.wall, dts.size(), median(dts), median(dxs), dt_max, dx_max);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -189,7 +255,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: bench_dem PEERS_DIR [--work DIR] [--repeats N] [--steps-a N] "
-                 "[--steps-b N] [--no-lammps] [--only a|b]\n");
+                 "[--steps-b N] [--no-lammps] [--only a|b|w]\n");
     return 2;
   }
   o.peers = argv[1];
@@ -221,9 +287,10 @@ int main(int argc, char** argv) {
       "physics: Hertz + Mindlin history, e 0.3 (riprap: LIGGGHTS beta(e) damping; LAMMPS: "
       "Tsuji), mu 0.5 (both cap spring + damping), same-material walls, g' 6.108, dt 9.72e-6 s "
       "fixed, skin 0.02 m, every sphere every step, 1 core\n");
-  if (o.only != "b")
+  if (o.only != "b" && o.only != "w")
     workload(o, "DEM-A", "a_cluster277.data", "in.a_cluster277.lmp", 3.0, o.steps_a, lmp);
-  if (o.only != "a")
+  if (o.only.empty() || o.only == "w") sub_cycling_workload(o);
+  if (o.only != "a" && o.only != "w")
     workload(o, "DEM-B", "b_pile20k.data", "in.b_pile20k.lmp", 2.5, o.steps_b, lmp);
   return 0;
 }

@@ -26,8 +26,8 @@ inline void half_kick(Particles& p, const DemState& st, std::size_t i, const Vec
   p.omega[i] += (hh * st.inv_inertia[i]) * (tc + l.torque);
 }
 
-/// Drift of position and orientation (q' = 1/2 (0, w) q, renormalised: second order with the
-/// midpoint angular velocity of velocity Verlet).
+/// Drift of position and orientation (q' = 1/2 (0, w) q with the midpoint angular velocity of
+/// velocity Verlet, renormalised).
 inline void drift(Particles& p, std::size_t i, double h) {
   p.x[i] += h * p.v[i];
   const Vec3& w = p.omega[i];
@@ -35,7 +35,9 @@ inline void drift(Particles& p, std::size_t i, double h) {
   Quat& q = p.q[i];
   const Quat dq(0.0, w.x(), w.y(), w.z());
   q.coeffs() += (0.5 * h) * (dq * q).coeffs();
-  q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm());
+  // Renormalise with one Newton step for 1/sqrt(|q|^2) about 1: |q| stays 1 to O(|h w|^4)
+  // per step, without a square root and division in the per-stone loop.
+  q.coeffs() *= 1.5 - 0.5 * q.coeffs().squaredNorm();
 }
 
 template <class Loads>
