@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "common/error.hpp"
 
 #include "dem/forces.hpp"
 
@@ -35,6 +38,11 @@ void classify(const DemModel& m, DemState& st, const Particles& p, const std::ve
     st.slack[i] = std::numeric_limits<double>::infinity();
     st.contact_mode[i] = 0;
     if (!p.active[i]) continue;
+    if (p.radius[i] > m.r_max * (1.0 + 1e-12))  // the cell size and skin assume r <= r_max
+      throw NumericalError("stone_larger_than_setup", "stone " + std::to_string(p.id[i]),
+                           "radius " + std::to_string(p.radius[i]) +
+                               " m exceeds the largest radius seen by make_dem_model; add every "
+                               "stone (inactive) before building the model");
     active.push_back(i);
     reach_max = std::max(reach_max, reach[i]);
   }
