@@ -192,7 +192,7 @@ Id extensible(hid_t loc, const char* name, hid_t type, std::vector<hsize_t> tail
   Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create a dataset property list");
   check(H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()), "set the chunk size");
   check(H5Pset_shuffle(dcpl), "set the shuffle filter");
-  check(H5Pset_deflate(dcpl, 4), "set the deflate filter");
+  check(H5Pset_deflate(dcpl, 1), "set the deflate filter");
   Id d(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
        std::string("create dataset /history/") + name);
   if (units) attr_string(d, "units", units);

@@ -8,7 +8,7 @@
 //                     release/entry/landing/rest/exit times and points (NaN where there is none)
 //   /history/*        at frame cadence: time [nf], position/velocity/angular_velocity/
 //                     fluid_force/contact_force [nf,n,3], status [nf,n]; chunked, shuffle +
-//                     deflate, unlimited along the frame axis
+//                     deflate (level 1), unlimited along the frame axis
 // Status is an HDF5 enum over uint8 (pending 0, in_flight 1, landed 2, exited 3), the codes of
 // io::status_code(). The file is written under a temporary name and renamed when complete.
 #include <cstddef>

@@ -68,23 +68,21 @@ void check_sizes(const dem::Particles& p, const coupling::Frame& f) {
   }
 }
 
-/// Compressed appended raw binary, 64-bit headers and ids; written to a temporary name, renamed.
+/// Compressed appended raw binary (LZ4), 64-bit headers and ids. VTK writes into memory (its
+/// appended format seeks back to fill in offsets, which on a file costs a flush and an lseek
+/// per array), then the bytes go to disk in one write through a temporary name and a rename.
 void write_polydata(const fs::path& path, vtkPolyData* pd) {
-  const fs::path tmp = path.string() + ".tmp";
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetInputData(pd);
-  w->SetFileName(tmp.c_str());
+  w->WriteToOutputStringOn();
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
-  w->SetCompressorTypeToZLib();
+  w->SetCompressorTypeToLZ4();
   w->SetHeaderTypeToUInt64();
   w->SetIdTypeToInt64();
-  if (w->Write() != 1 || w->GetErrorCode() != 0) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
     throw std::runtime_error("cannot write " + path.string() + " (VTK XML writer failed)");
-  }
-  fs::rename(tmp, path);
+  write_text_atomic(path, w->GetOutputString());
 }
 
 }  // namespace

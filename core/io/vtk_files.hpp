@@ -7,7 +7,8 @@
 //   stones.pvd         the collection, one <DataSet timestep="t" file="stones_NNNNNN.vtp"/> per
 //                      frame, so ParaView plays the frames as a time series in simulated time
 //   bed.vtp            the flat bed plane over the horizontal domain, one quad
-// Every .vtp is zlib-compressed appended raw binary with 64-bit block headers. Each file is
+// Every .vtp is LZ4-compressed appended raw binary with 64-bit block headers (LZ4, not zlib:
+// bench/io measured zlib at several times the cost, for 20 % smaller files). Each file is
 // written under a temporary name and renamed, so no reader sees a half-written file; the .pvd is
 // written last, so a collection only ever lists complete frames.
 // Every stone is in every frame (point count = stone count): stones not yet released sit at their

@@ -87,7 +87,7 @@ TEST_F(VtkFiles, EveryFrameReadsBackExactly) {
     ASSERT_TRUE(fs::exists(path)) << path;
     const std::string head = head_of(path);
     EXPECT_NE(head.find("header_type=\"UInt64\""), std::string::npos) << path;
-    EXPECT_NE(head.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos) << path;
+    EXPECT_NE(head.find("compressor=\"vtkLZ4DataCompressor\""), std::string::npos) << path;
     EXPECT_NE(head.find("format=\"appended\""), std::string::npos) << path;
     EXPECT_NE(head.find("encoding=\"raw\""), std::string::npos) << path;
 

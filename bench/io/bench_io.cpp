@@ -1,0 +1,119 @@
+// Benchmark: the cost of the output files (issue 5 acceptance: "writing frames adds < 10 % to the
+// paper sample's run time at 20 frames per second"). Times the one-way run of a sample (default:
+// the 277-stone paper case at its own 20 frames/s) and, separately, io::write_run_files of that
+// run: the VTK series alone, results.h5 alone, and both, each the median of repeated writes into
+// a scratch folder. The baseline is the run itself; the ratio is write time / run time.
+// Both wall time and process CPU time (all threads) are printed: on a shared machine the wall
+// figures swing with the load, the CPU figures much less. The run uses OpenMP over stones, the
+// writers one thread, so the CPU ratio is the fair one for "work added"; the wall ratio is what
+// a user waits on an idle machine with as many cores as OMP threads.
+// Usage: bench_io [scene.json] [repetitions]
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/timer.hpp"
+#include "coupling/simulation.hpp"
+#include "io/run_files.hpp"
+#include "scene/scene.hpp"
+
+using namespace riprap;
+namespace fs = std::filesystem;
+
+namespace {
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+std::uintmax_t folder_bytes(const fs::path& dir) {
+  std::uintmax_t b = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) b += e.file_size();
+  return b;
+}
+
+struct WriteTiming {
+  double wall_s, cpu_s;  ///< medians
+  std::uintmax_t bytes;
+};
+
+WriteTiming time_writes(const fs::path& dir, scene::Scene sc, const coupling::OneWaySimulation& sim,
+                        bool vtk, bool hdf5, int reps) {
+  sc.output.vtk = vtk;
+  sc.output.hdf5 = hdf5;
+  std::vector<double> t, c;
+  std::uintmax_t bytes = 0;
+  for (int r = 0; r < reps; ++r) {
+    fs::remove_all(dir);
+    const double t0 = wall_seconds(), c0 = cpu_seconds();
+    io::write_run_files(dir, sc, sim);
+    c.push_back(cpu_seconds() - c0);
+    t.push_back(wall_seconds() - t0);
+    bytes = folder_bytes(dir);
+  }
+  fs::remove_all(dir);
+  return {median(t), median(c), bytes};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : RIPRAP_SOURCE_DIR "/samples/paper-2.00.json";
+  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 7;
+  const scene::Scene sc = scene::load_scene_file(path);
+  const auto stones = scene::make_stones(sc);
+  std::printf("bench_io: %s (%s), %zu stones, %g frames/s, %d repetitions\n", sc.name.c_str(),
+              path.c_str(), stones.size(), sc.output.frames_per_second, reps);
+
+  std::vector<double> run_t, run_c;
+  std::unique_ptr<coupling::OneWaySimulation> sim;
+  for (int r = 0; r < reps; ++r) {
+    const double t0 = wall_seconds(), c0 = cpu_seconds();
+    sim = std::make_unique<coupling::OneWaySimulation>(scene::make_one_way_model(sc), stones,
+                                                       scene::make_run_controls(sc));
+    while (!sim->finished()) sim->advance_frame();
+    run_c.push_back(cpu_seconds() - c0);
+    run_t.push_back(wall_seconds() - t0);
+  }
+  const double run_s = median(run_t), run_cpu = median(run_c);
+  const std::size_t nf = sim->frames().size();
+
+  const fs::path dir =
+      fs::temp_directory_path() / ("riprap_bench_io_" + std::to_string(::getpid()));
+  const WriteTiming vtk = time_writes(dir, sc, *sim, true, false, reps);
+  const WriteTiming h5 = time_writes(dir, sc, *sim, false, true, reps);
+  const WriteTiming both = time_writes(dir, sc, *sim, true, true, reps);
+
+  std::printf("%-36s %9s %9s %8s %9s %9s\n", "what", "wall [s]", "cpu [s]", "MiB", "wall/run",
+              "cpu/run");
+  std::printf("%-36s %9.4f %9.4f %8s %9s %9s\n", "baseline: run (no files)", run_s, run_cpu, "-",
+              "-", "-");
+  auto row = [&](const char* name, const WriteTiming& w) {
+    std::printf("%-36s %9.4f %9.4f %8.2f %8.1f%% %8.1f%%\n", name, w.wall_s, w.cpu_s,
+                static_cast<double>(w.bytes) / (1 << 20), 100.0 * w.wall_s / run_s,
+                100.0 * w.cpu_s / run_cpu);
+  };
+  row("VTK series (pvd + vtp frames + bed)", vtk);
+  row("results.h5", h5);
+  row("both (write_run_files)", both);
+  std::printf("%zu frames of %zu stones: %.3f ms (cpu) per frame for both files\n", nf,
+              stones.size(), 1e3 * both.cpu_s / static_cast<double>(nf));
+  std::printf("target: writing adds < 10 %% to the run: cpu %s, wall %s\n",
+              both.cpu_s < 0.1 * run_cpu ? "met" : "NOT met",
+              both.wall_s < 0.1 * run_s ? "met" : "NOT met");
+  return 0;
+}
