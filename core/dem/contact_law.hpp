@@ -124,6 +124,8 @@ struct ContactForce {
 inline constexpr double kSqrt5over6 = 0.912870929175276855;
 
 /// Hertz normal + Mindlin tangential force (ORACLES 2.2-2.3); updates the shear history.
+/// Wall = true drops the partner's rotation terms (a wall has arm_j = 0, omega_j = 0).
+template <bool Wall = false>
 [[gnu::always_inline]] inline ContactForce contact_force(const HertzMindlin& law,
                                                          const ContactGeom& g, ContactHistory& h,
                                                          double dt) {
@@ -136,7 +138,8 @@ inline constexpr double kSqrt5over6 = 0.912870929175276855;
   double fn = kn * g.overlap - gamma_n * vn;
   if (law.limit_force && fn < 0.0) fn = 0.0;
   // Relative velocity of the contact points: v_i - c_i w_i x n - (v_j + c_j w_j x n).
-  const Vec3 vc = g.v_rel - (g.arm_i * g.omega_i + g.arm_j * g.omega_j).cross(g.n);
+  const Vec3 vc = Wall ? Vec3(g.v_rel - g.arm_i * g.omega_i.cross(g.n))
+                       : Vec3(g.v_rel - (g.arm_i * g.omega_i + g.arm_j * g.omega_j).cross(g.n));
   const Vec3 vt = vc - vc.dot(g.n) * g.n;
   h.shear += vt * dt;
   h.shear -= h.shear.dot(g.n) * g.n;  // rotate the history into the current tangent plane
@@ -164,7 +167,8 @@ inline constexpr double kSqrt5over6 = 0.912870929175276855;
     }
   }
   const Vec3 nxft = g.n.cross(ft);
-  return {fn * g.n + ft, -g.arm_i * nxft, -g.arm_j * nxft, fn, kn, sliding};
+  return {fn * g.n + ft, -g.arm_i * nxft, Wall ? Vec3::Zero() : Vec3(-g.arm_j * nxft), fn, kn,
+          sliding};
 }
 
 inline void rolling_torque(const RollingNone&, const ContactGeom&, ContactHistory&, double,
@@ -206,11 +210,11 @@ inline void rolling_torque(const RollingEpsd& r, const ContactGeom& g, ContactHi
 }
 
 /// Full contact: law then rolling slot.
-template <class Law, class Roll>
+template <bool Wall = false, class Law, class Roll>
 [[gnu::always_inline]] inline ContactForce contact(const Law& law, const Roll& roll,
                                                    const ContactGeom& g, ContactHistory& h,
                                                    double dt) {
-  ContactForce c = contact_force(law, g, h, dt);
+  ContactForce c = contact_force<Wall>(law, g, h, dt);
   rolling_torque(roll, g, h, dt, c);
   return c;
 }

@@ -84,7 +84,7 @@ template <class Law, class Roll>
   const double m = p.mass[i];
   const ContactGeom g{n,          overlap,      r,         m,  r - 0.5 * overlap, 0.0, p.v[i],
                       p.omega[i], Vec3::Zero(), m * r * r, 0.0};
-  const ContactForce c = contact(law, roll, g, st.wall_history[i][slot], dt);
+  const ContactForce c = contact<true>(law, roll, g, st.wall_history[i][slot], dt);
   st.wall_touch[i] |= bit;
   st.force[i] += c.force;
   st.torque[i] += c.torque_i;
