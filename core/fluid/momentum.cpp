@@ -28,6 +28,81 @@ inline double deferred(Convection s, const std::vector<double>& u, std::ptrdiff_
   return has_nn ? 0.25 * (u[q] - u[qnn]) : 0.0;
 }
 
+// Boundary face (d != C) of node q: fold the ghost rule ghost = a u_P + b, the inflow value
+// (inlet profile; 0 through an outlet, inletOutlet) and the wall-function shear into a_P, b.
+template <int C>
+void fold_boundary(const MomentumInputs& in, const Strides& st, const std::array<int, 3>& n,
+                   std::ptrdiff_t q, int d, int side, double diff, double fo, double& ap,
+                   double& b) {
+  const Grid& g = in.grid;
+  const FlowFields& f = in.f;
+  const std::vector<double>& u = f.u[C];
+  const double h = g.h[d];
+  const int face = 2 * d + side;
+  Vec3 xb = Vec3::Zero();
+  if (in.bc.face(face).type == BcType::inlet) {
+    xb = g.node(C, n[0], n[1], n[2]);
+    xb[d] = g.origin[d] + (side ? g.n[d] * h : 0.0);
+  }
+  const GhostRule r = in.bc.ghost_rule(face, C, xb, in.t_new);
+  ap += diff * (1.0 - r.a);
+  b += diff * r.b;
+  const double fin = std::max(-fo, 0.0);
+  if (fin > 0.0) {
+    ap += fin;
+    if (in.bc.face(face).type == BcType::inlet) b += fin * 0.5 * r.b;
+  }
+  const double cf = in.bc.wall_function_cf(face);
+  if (cf > 0.0) {
+    const int t = 3 - C - d;
+    const auto& lt = st.lat[t];
+    const std::ptrdiff_t qt = g.lattice(t).id(n[0], n[1], n[2]);
+    const std::vector<double>& ut = f.u[t];
+    const double vt = 0.25 * (ut[qt] + ut[qt + lt[t]] + ut[qt - lt[C]] + ut[qt + lt[t] - lt[C]]);
+    ap += cf * std::sqrt(u[q] * u[q] + vt * vt) / h;
+  }
+}
+
+// div(eps nu (grad u)^T - 2/3 eps nu (div u) I), component C at node q, explicit (eq. 1).
+template <int C>
+double transpose_stress(const MomentumInputs& in, const Strides& st, const std::array<int, 3>& n,
+                        std::ptrdiff_t q, std::ptrdiff_t qc) {
+  const Grid& g = in.grid;
+  const FlowFields& f = in.f;
+  const std::vector<double>& u = f.u[C];
+  const auto cell_div = [&](const std::array<int, 3>& m) {
+    double dv = 0.0;
+    for (int e = 0; e < 3; ++e) {
+      const std::ptrdiff_t qe = in.grid.lattice(e).id(m[0], m[1], m[2]);
+      dv += (f.u[e][qe + st.lat[e][e]] - f.u[e][qe]) / g.h[e];
+    }
+    return dv;
+  };
+  double tsum = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    std::array<int, 3> m = n;
+    m[C] = side ? n[C] : n[C] - 1;
+    const std::ptrdiff_t cell = side ? qc : qc - st.cell[C];
+    const std::ptrdiff_t q0 = side ? q : q - st.l[C];
+    const double grad = (u[q0 + st.l[C]] - u[q0]) / g.h[C];
+    const double t = in.enu[cell] * (grad - 2.0 / 3.0 * cell_div(m));
+    tsum += (side ? t : -t) / g.h[C];
+  }
+  for (int d = 0; d < 3; ++d) {
+    if (d == C) continue;
+    const auto& ld = st.lat[d];
+    const std::ptrdiff_t cC = st.cell[C];
+    for (int side = 0; side < 2; ++side) {
+      const std::ptrdiff_t qd = in.grid.lattice(d).id(n[0], n[1], n[2]) + (side ? ld[d] : 0);
+      const std::ptrdiff_t e0 = side ? qc : qc - st.cell[d], e1 = side ? qc + st.cell[d] : qc;
+      const double enu = 0.25 * (in.enu[e0] + in.enu[e0 - cC] + in.enu[e1] + in.enu[e1 - cC]);
+      const double t = enu * (f.u[d][qd] - f.u[d][qd - ld[C]]) / g.h[C];
+      tsum += (side ? t : -t) / g.h[d];
+    }
+  }
+  return tsum;
+}
+
 template <int C>
 void assemble_node(const MomentumInputs& in, const Strides& st, const std::array<int, 3>& n,
                    std::ptrdiff_t q, std::ptrdiff_t qc, Stencil7& a) {
@@ -73,67 +148,10 @@ void assemble_node(const MomentumInputs& in, const Strides& st, const std::array
         }
         continue;
       }
-      // Boundary face (d != C here): fold the ghost rule and the inflow value.
-      const int face = 2 * d + side;
-      Vec3 xb = Vec3::Zero();
-      if (in.bc.face(face).type == BcType::inlet) {
-        xb = g.node(C, n[0], n[1], n[2]);
-        xb[d] = g.origin[d] + (side ? g.n[d] * h : 0.0);
-      }
-      const GhostRule r = in.bc.ghost_rule(face, C, xb, in.t_new);
-      ap += diff * (1.0 - r.a);
-      b += diff * r.b;
-      const double fin = std::max(-fo, 0.0);
-      if (fin > 0.0) {
-        ap += fin;  // inflow value: inlet profile; 0 through an outlet (inletOutlet)
-        if (in.bc.face(face).type == BcType::inlet) b += fin * 0.5 * r.b;
-      }
-      const double cf = in.bc.wall_function_cf(face);
-      if (cf > 0.0) {
-        const int t = 3 - C - d;
-        const auto& lt = st.lat[t];
-        const std::ptrdiff_t qt = in.grid.lattice(t).id(n[0], n[1], n[2]);
-        const std::vector<double>& ut = f.u[t];
-        const double vt =
-            0.25 * (ut[qt] + ut[qt + lt[t]] + ut[qt - lt[C]] + ut[qt + lt[t] - lt[C]]);
-        ap += cf * std::sqrt(u[q] * u[q] + vt * vt) / h;
-      }
+      fold_boundary<C>(in, st, n, q, d, side, diff, fo, ap, b);
     }
   }
-  if (in.transpose_term) {
-    // div(eps nu (grad u)^T - 2/3 eps nu (div u) I), component C, explicit (eq. 1).
-    const auto cell_div = [&](const std::array<int, 3>& m) {
-      double dv = 0.0;
-      for (int e = 0; e < 3; ++e) {
-        const std::ptrdiff_t qe = in.grid.lattice(e).id(m[0], m[1], m[2]);
-        dv += (f.u[e][qe + st.lat[e][e]] - f.u[e][qe]) / g.h[e];
-      }
-      return dv;
-    };
-    double tsum = 0.0;
-    for (int side = 0; side < 2; ++side) {
-      std::array<int, 3> m = n;
-      m[C] = side ? n[C] : n[C] - 1;
-      const std::ptrdiff_t cell = side ? qc : qc - st.cell[C];
-      const std::ptrdiff_t q0 = side ? q : q - st.l[C];
-      const double grad = (u[q0 + st.l[C]] - u[q0]) / g.h[C];
-      const double t = in.enu[cell] * (grad - 2.0 / 3.0 * cell_div(m));
-      tsum += (side ? t : -t) / g.h[C];
-    }
-    for (int d = 0; d < 3; ++d) {
-      if (d == C) continue;
-      const auto& ld = st.lat[d];
-      const std::ptrdiff_t cC = st.cell[C];
-      for (int side = 0; side < 2; ++side) {
-        const std::ptrdiff_t qd = in.grid.lattice(d).id(n[0], n[1], n[2]) + (side ? ld[d] : 0);
-        const std::ptrdiff_t e0 = side ? qc : qc - st.cell[d], e1 = side ? qc + st.cell[d] : qc;
-        const double enu = 0.25 * (in.enu[e0] + in.enu[e0 - cC] + in.enu[e1] + in.enu[e1 - cC]);
-        const double t = enu * (f.u[d][qd] - f.u[d][qd - ld[C]]) / g.h[C];
-        tsum += (side ? t : -t) / g.h[d];
-      }
-    }
-    b += tsum;
-  }
+  if (in.transpose_term) b += transpose_stress<C>(in, st, n, q, qc);
   a.ap[q] = ap, a.b[q] = b;
   a.aw[q] = anb[0], a.ae[q] = anb[1], a.as[q] = anb[2], a.an[q] = anb[3];
   a.ab[q] = anb[4], a.at[q] = anb[5];

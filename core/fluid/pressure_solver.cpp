@@ -44,6 +44,41 @@ void matvec(const Stencil7& a, const std::vector<double>& x, std::vector<double>
   }
 }
 
+// q = A p and return p . q, one pass.
+double matvec_dot(const Stencil7& a, const std::vector<double>& p, std::vector<double>& q) {
+  const Box& bx = a.box;
+  double s = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static) if (bx.real_size() > kParallelMinNodes)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) {
+        q[c] = a.apply(p, c);
+        s += p[c] * q[c];
+      }
+    }
+  }
+  return s;
+}
+
+// x += alpha p, r -= alpha q; returns |r|_1. One pass.
+double update_cg(const Box& bx, double alpha, const std::vector<double>& p,
+                 const std::vector<double>& q, std::vector<double>& x, std::vector<double>& r) {
+  double s = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : s) schedule(static) if (bx.real_size() > kParallelMinNodes)
+  for (int k = 0; k < bx.n[2]; ++k) {
+    for (int j = 0; j < bx.n[1]; ++j) {
+      std::ptrdiff_t c = bx.id(0, j, k);
+      for (int i = 0; i < bx.n[0]; ++i, ++c) {
+        x[c] += alpha * p[c];
+        r[c] -= alpha * q[c];
+        s += std::abs(r[c]);
+      }
+    }
+  }
+  return s;
+}
+
 // y = x + beta * y on real nodes (CG direction update); axpy: y += alpha * x.
 void xpby(const Box& bx, const std::vector<double>& x, double beta, std::vector<double>& y) {
 #pragma omp parallel for collapse(2) schedule(static) if (bx.real_size() > kParallelMinNodes)
@@ -106,7 +141,6 @@ PressureSolver::PressureSolver(const Box& cells, const PressureSolverSpec& spec)
   for (auto& lv : levels_) {
     const std::size_t m = lv.a.box.padded_size();
     lv.x.assign(m, 0.0);
-    lv.r.assign(m, 0.0);
     lv.rhs.assign(m, 0.0);
   }
   const std::size_t m = cells.padded_size();
@@ -196,17 +230,25 @@ void PressureSolver::vcycle(std::size_t l, const std::vector<double>& rhs, std::
   const Stencil7& a = op(l);
   std::fill(x.begin(), x.end(), 0.0);
   for (int s = 0; s < spec_.pre_sweeps; ++s) gauss_seidel(a, x, &rhs, false);
-  residual(a, x, rhs, lv.r);
+  // residual rhs - A x summed straight into the coarse right-hand side (restriction), one
+  // pass; parallel over coarse planes so that no two threads write the same coarse node
   Level& cl = levels_[l + 1];
   const Box& fb = a.box;
   const Box& cb = cl.a.box;
   const auto& co = cl.coarsened;
   std::fill(cl.rhs.begin(), cl.rhs.end(), 0.0);
-  for (int k = 0; k < fb.n[2]; ++k)
-    for (int j = 0; j < fb.n[1]; ++j)
-      for (int i = 0; i < fb.n[0]; ++i)
-        cl.rhs[cb.id(co[0] ? i / 2 : i, co[1] ? j / 2 : j, co[2] ? k / 2 : k)] +=
-            lv.r[fb.id(i, j, k)];
+#pragma omp parallel for schedule(static) if (fb.real_size() > kParallelMinNodes)
+  for (int K = 0; K < cb.n[2]; ++K) {
+    const int k0 = co[2] ? 2 * K : K, k1 = co[2] ? std::min(2 * K + 1, fb.n[2] - 1) : K;
+    for (int k = k0; k <= k1; ++k)
+      for (int j = 0; j < fb.n[1]; ++j) {
+        const std::ptrdiff_t f0 = fb.id(0, j, k);
+        const std::ptrdiff_t c0 = cb.id(0, co[1] ? j / 2 : j, K);
+        for (int i = 0; i < fb.n[0]; ++i)
+          cl.rhs[std::size_t(c0 + (co[0] ? i / 2 : i))] +=
+              rhs[std::size_t(f0 + i)] - a.apply(x, f0 + i);
+      }
+  }
   vcycle(l + 1, cl.rhs, cl.x);
 #pragma omp parallel for collapse(2) schedule(static) if (fb.real_size() > kParallelMinNodes)
   for (int k = 0; k < fb.n[2]; ++k)
@@ -254,12 +296,16 @@ SolveReport PressureSolver::solve(const Stencil7& a, std::vector<double>& x, boo
         xpby(bx, z_, rz_new / rz, p_);
       }
       rz = rz_new;
-      matvec(a, p_, q_);
-      const double pq = dot(bx, p_, q_);
+      const double pq = matvec_dot(a, p_, q_);
       if (!(pq > 0.0)) break;  // exact solution reached (p = 0) or loss of definiteness
-      const double alpha = rz / pq;
-      axpy(bx, alpha, p_, x);
-      axpy(bx, -alpha, q_, r_);
+      res = update_cg(bx, rz / pq, p_, q_, x, r_) / nf;
+      if (singular) {  // keep r in the range of A (round-off drifts its mean)
+        remove_mean(bx, r_);
+        res = sum_abs(bx, r_) / nf;
+      }
+      if (!std::isfinite(res))
+        throw NumericalError("pressure solver", "pressure equation", "residual is not finite");
+      continue;
     }
     res = sum_abs(bx, r_) / nf;
     if (!std::isfinite(res))

@@ -58,7 +58,7 @@ class PressureSolver {
  private:
   struct Level {
     Stencil7 a;
-    std::vector<double> x, r, rhs;
+    std::vector<double> x, rhs;
     std::array<bool, 3> coarsened{false, false, false};  ///< relative to the finer level
   };
   const Stencil7& op(std::size_t l) const { return l == 0 ? *fine_ : levels_[l].a; }

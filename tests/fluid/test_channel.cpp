@@ -105,3 +105,64 @@ TEST(FluidChannel, RoughBedKeepsLogLaw) {
 
 }  // namespace
 }  // namespace riprap::fluid
+
+namespace riprap::fluid {
+namespace {
+
+// Exchange source, models A and B: in a closed box the particles (U_s) cannot drag the fluid
+// along, so at rest the pressure balances the exchange term of eq. (1):
+//   model A: eps grad p = K U_s  ->  grad p = K U_s / eps;   model B: grad p = K U_s.
+TEST(FluidExchange, ClosedBoxPressureBalancesDragModelsAB) {
+  for (CouplingModel model : {CouplingModel::A, CouplingModel::B}) {
+    FluidSpec s = test::box_spec(2.0, 1.0, 1.0, 0.125, 1e-3);
+    s.model = model;
+    FluidSolver fs(s);
+    const double eps = 0.6, K = 2.0;
+    const Vec3 us(0.5, 0.0, -0.25);
+    auto& src = fs.sources();
+    std::fill(src.alpha.begin(), src.alpha.end(), eps);
+    std::fill(src.k_exchange.begin(), src.k_exchange.end(), K);
+    std::fill(src.u_solid.begin(), src.u_solid.end(), us);
+    for (int n = 0; n < 30; ++n) fs.step(0.02);
+    const Vec3 expect = model == CouplingModel::A ? Vec3(K * us / eps) : Vec3(K * us);
+    const Vec3 gp = fs.kinematic_pressure_gradient(Vec3(1.0, 0.5, 0.5));
+    EXPECT_NEAR((gp - expect).norm(), 0.0, 1e-6 * expect.norm()) << gp.transpose();
+    EXPECT_LT(fs.velocity(Vec3(0.7, 0.3, 0.6)).norm(), 1e-6 * us.norm());  // p tolerance 1e-6
+  }
+}
+
+// Implicit drag K (U_s = 0) on a Taylor-Green vortex without viscosity: the vortex is
+// divergence-free and its convection is a pure gradient, so the amplitude follows the
+// implicit-Euler decay (1 + K dt)^-n of du/dt = -K u.
+TEST(FluidExchange, ImplicitDragDecay) {
+  const int n = 32;
+  FluidSpec s = test::box_spec(kPi, kPi, kPi / n, kPi / n, 0.0);
+  FluidSolver fs(s);
+  fs.set_velocity([](const Vec3& x) {
+    return Vec3(std::sin(x.x()) * std::cos(x.y()), -std::cos(x.x()) * std::sin(x.y()), 0.0);
+  });
+  const double K = 3.0, dt = 0.01;
+  std::fill(fs.sources().k_exchange.begin(), fs.sources().k_exchange.end(), K);
+  const int steps = 50;
+  for (int m = 0; m < steps; ++m) fs.step(dt);
+  const double expect = std::pow(1.0 + K * dt, -steps);
+  const Vec3 x(kPi / 2, 0.0, 0.5 * kPi / n);  // u = sin x cos y: amplitude on the wall y = 0
+  EXPECT_NEAR(fs.velocity(x).x(), expect, 2e-3 * expect);
+}
+
+// Smagorinsky: in a uniform shear u = gamma z the strain rate is |S| = gamma, so
+// nu_t = (C_s Delta)^2 gamma at every interior cell.
+TEST(FluidEddyViscosity, SmagorinskyOnUniformShear) {
+  FluidSpec s = test::box_spec(1.0, 1.0, 1.0, 0.125, 1e-6);
+  s.eddy_viscosity = EddyViscosity::smagorinsky;
+  FluidSolver fs(s);
+  const double gamma = 0.4;
+  fs.set_velocity([&](const Vec3& x) { return Vec3(gamma * x.z(), 0.0, 0.0); });
+  fs.step(1e-3);
+  const double expect = 1e-6 + std::pow(0.17 * 0.125, 2) * gamma;
+  const Box cells = fs.grid().cells();
+  EXPECT_NEAR(fs.fields().nu_eff[std::size_t(cells.id(4, 4, 4))], expect, 1e-3 * expect);
+}
+
+}  // namespace
+}  // namespace riprap::fluid
