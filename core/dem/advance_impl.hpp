@@ -40,19 +40,19 @@ inline void drift(Particles& p, std::size_t i, double h) {
   q.coeffs() *= 1.5 - 0.5 * q.coeffs().squaredNorm();
 }
 
+/// Evaluates the load of stone i. A non-finite load shows up in the state after the next
+/// half-kick and is caught there (check_finite, naming the stone); signs are checked here.
 template <class Loads>
 inline void eval_load(DemState& st, Particles& p, std::size_t i, double t, Loads& loads) {
   const ParticleLoad l = loads(i, p.x[i], p.v[i], t);
-  if (!std::isfinite(l.force.squaredNorm() + l.fluid_velocity.squaredNorm() + l.drag_coeff +
-                     l.added_mass + l.torque.squaredNorm()) ||
-      l.drag_coeff < 0.0 || l.added_mass < 0.0)
-    non_finite_error(p, i, "load (non-finite, negative drag_coeff or added_mass)");
+  if (!(l.drag_coeff >= 0.0) || !(l.added_mass >= 0.0))
+    non_finite_error(p, i, "load (drag_coeff or added_mass negative or NaN)");
   st.load[i] = l;
 }
 
 inline void check_finite(const Particles& p, std::size_t i) {
   if (!std::isfinite(p.x[i].squaredNorm() + p.v[i].squaredNorm() + p.omega[i].squaredNorm()))
-    non_finite_error(p, i, "state (position, velocity or angular velocity)");
+    non_finite_error(p, i, "state (position, velocity or angular velocity; check the load)");
 }
 
 /// Contact-mode substeps over st.members; false if a stone left its slack (roll back).
