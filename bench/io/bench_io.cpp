@@ -7,7 +7,7 @@
 // figures swing with the load, the CPU figures much less. The run uses OpenMP over stones, the
 // writers one thread, so the CPU ratio is the fair one for "work added"; the wall ratio is what
 // a user waits on an idle machine with as many cores as OMP threads.
-// Usage: bench_io [scene.json] [repetitions]
+// Usage: bench_io [scene.json] [repetitions] [keep_dir]  (keep_dir: also leave the files there)
 #include <time.h>
 #include <unistd.h>
 
@@ -112,6 +112,10 @@ int main(int argc, char** argv) {
   row("both (write_run_files)", both);
   std::printf("%zu frames of %zu stones: %.3f ms (cpu) per frame for both files\n", nf,
               stones.size(), 1e3 * both.cpu_s / static_cast<double>(nf));
+  if (argc > 3) {
+    io::write_run_files(argv[3], sc, *sim);
+    std::printf("files left in %s\n", argv[3]);
+  }
   std::printf("target: writing adds < 10 %% to the run: cpu %s, wall %s\n",
               both.cpu_s < 0.1 * run_cpu ? "met" : "NOT met",
               both.wall_s < 0.1 * run_s ? "met" : "NOT met");
