@@ -73,7 +73,7 @@ struct FluidSpec {
   double momentum_tolerance = 1e-5;  ///< normalised residual of each velocity component
   int momentum_max_sweeps = 5;
   bool reference_assembly = false;  ///< testing: boundary-aware momentum kernel on every node
-  double divergence_max = 1e-3;     ///< guard: max over cells of |div(eps u)| dt / eps
+  double divergence_max = 1e-3;     ///< guard: max |div(eps u) + d(eps)/dt| dt / eps
 };
 
 }  // namespace riprap::fluid

@@ -60,7 +60,7 @@ struct StepStats {
   std::array<SolveReport, 4> pressure{};  ///< per corrector
   int pressure_iterations = 0;            ///< all correctors
   double continuity_residual = 0.0;       ///< normalised |div(eps u) + d eps/dt|_1 after the step
-  double max_divergence = 0.0;            ///< max |div(eps u)| dt / eps [-]
+  double max_divergence = 0.0;            ///< max |div(eps u) + d(eps)/dt| dt / eps [-]
   double t_momentum = 0.0, t_pressure = 0.0, t_total = 0.0;  ///< wall seconds
 };
 
@@ -102,7 +102,8 @@ class FluidSolver {
     return f_.u[c][grid_.lattice(c).id(i, j, k)];
   }
   const FlowFields& fields() const { return f_; }
-  /// Max over cells of |div(eps u)| / eps [1/s] and the cell where it occurs.
+  /// Max over cells of the continuity error |div(eps u) + d(eps)/dt| / eps [1/s] (the time
+  /// derivative only with ddt_fluid_fraction) and the cell where it occurs.
   /// sum_abs: sum over cells of |div(eps u) + d(eps)/dt| [1/s].
   double max_divergence(std::array<int, 3>* where = nullptr, double* sum_abs = nullptr) const;
 

@@ -15,6 +15,30 @@ std::string cell_name(const char* what, int i, int j, int k) {
          std::to_string(k) + ")";
 }
 
+// 2 S_ij S_ij at cell (i, j, k): diagonal gradients from the two faces, off-diagonal ones
+// centred from the cell-centred velocity uc (padded, ghosts from the lattice ghosts).
+double strain_rate_squared(const Grid& g, const std::array<std::vector<double>, 3>& u,
+                           const std::array<std::vector<double>, 3>& uc, int i, int j, int k) {
+  const Box cells = g.cells();
+  const std::ptrdiff_t pc = cells.id(i, j, k);
+  double grad[3][3];
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 3; ++d) {
+      if (c == d) {
+        const Box L = g.lattice(c);
+        const std::ptrdiff_t q = L.id(i, j, k);
+        grad[c][d] = (u[c][q + L.stride(c)] - u[c][q]) / g.h[c];
+      } else {
+        const std::ptrdiff_t s = cells.stride(d);
+        grad[c][d] = (uc[c][pc + s] - uc[c][pc - s]) / (2.0 * g.h[d]);
+      }
+    }
+  double ss = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 3; ++d) ss += 0.5 * std::pow(grad[c][d] + grad[d][c], 2);
+  return ss;
+}
+
 }  // namespace
 
 // HbyA = H(u)/a_P and rAU = 1/a_P at every face (fixed faces: HbyA = u, rAU = 0). The outlet
@@ -157,21 +181,7 @@ void FluidSolver::update_eddy_viscosity() {
       for (int j = 0; j < grid_.n[1]; ++j)
         for (int i = 0; i < grid_.n[0]; ++i) {
           const std::ptrdiff_t pc = cells.id(i, j, k);
-          double g[3][3];
-          for (int c = 0; c < 3; ++c)
-            for (int d = 0; d < 3; ++d) {
-              if (c == d) {
-                const Box L = grid_.lattice(c);
-                const std::ptrdiff_t q = L.id(i, j, k);
-                g[c][d] = (f_.u[c][q + L.stride(c)] - f_.u[c][q]) / grid_.h[c];
-              } else {
-                const std::ptrdiff_t s = cells.stride(d);
-                g[c][d] = (uc[c][pc + s] - uc[c][pc - s]) / (2.0 * grid_.h[d]);
-              }
-            }
-          double ss = 0.0;
-          for (int c = 0; c < 3; ++c)
-            for (int d = 0; d < 3; ++d) ss += 0.5 * std::pow(g[c][d] + g[d][c], 2);
+          const double ss = strain_rate_squared(grid_, f_.u, uc, i, j, k);
           double l = spec_.smagorinsky_cs * delta;
           if (spec_.eddy_viscosity == EddyViscosity::mixing_length) {
             const double z = (k + 0.5) * grid_.h[2];
@@ -198,8 +208,10 @@ double FluidSolver::max_divergence(std::array<int, 3>* where, double* sum_abs) c
           div += (f_.eps_f[d][q1] * f_.u[d][q1] - f_.eps_f[d][q] * f_.u[d][q]) / grid_.h[d];
         }
         const std::ptrdiff_t pc = cells.id(i, j, k);
-        const double v = std::abs(div) / f_.alpha[pc];
-        sum += std::abs(div + (ddt ? (f_.alpha[pc] - f_.alpha_old[pc]) / last_dt_ : 0.0));
+        const double err =
+            div + (ddt ? (f_.alpha[pc] - f_.alpha_old[pc]) / last_dt_ : 0.0);  // eq. (2)
+        const double v = std::abs(err) / f_.alpha[pc];
+        sum += std::abs(err);
         if (!(v <= best)) {
           best = v;
           if (where) *where = {i, j, k};
@@ -246,9 +258,10 @@ void FluidSolver::check_guards(double dt, StepStats& st) const {
   // pressure residual (equal to it when the correction is consistent)
   st.continuity_residual = sum / st.pressure[std::size_t(spec_.piso_correctors - 1)].norm_factor;
   if (st.max_divergence > spec_.divergence_max)
-    throw NumericalError("divergence", cell_name("cell", w[0], w[1], w[2]),
-                         "|div(eps u)| dt / eps = " + std::to_string(st.max_divergence) + " > " +
-                             std::to_string(spec_.divergence_max));
+    throw NumericalError(
+        "divergence", cell_name("cell", w[0], w[1], w[2]),
+        "|div(eps u) + d(eps)/dt| dt / eps = " + std::to_string(st.max_divergence) + " > " +
+            std::to_string(spec_.divergence_max));
 }
 
 }  // namespace riprap::fluid

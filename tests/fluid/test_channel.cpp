@@ -166,3 +166,41 @@ TEST(FluidEddyViscosity, SmagorinskyOnUniformShear) {
 
 }  // namespace
 }  // namespace riprap::fluid
+
+namespace riprap::fluid {
+namespace {
+
+// ddt_fluid_fraction (CFDEM useDDTvoidfraction "b"): eq. (2) div(eps u) = -d(eps)/dt. When
+// stones fill part of the channel within one step, the water they displace leaves through the
+// outlet: outflow - inflow = -sum d(eps)/dt V.
+TEST(FluidExchange, FluidFractionChangeDisplacesWater) {
+  FluidSpec s = test::box_spec(4.0, 1.0, 1.0, 0.125, 1e-3);
+  s.boundary.face[0] = FaceBc{BcType::inlet};
+  s.boundary.face[1] = FaceBc{BcType::outlet};
+  s.current.mean_speed = 0.5;
+  s.ddt_fluid_fraction = true;
+  FluidSolver fs(s);
+  fs.set_velocity([](const Vec3&) { return Vec3(0.5, 0.0, 0.0); });
+  fs.step(0.01);
+  const Grid& g = fs.grid();
+  double dv = 0.0;  // sum of d(eps)/dt V
+  const double dt = 0.01;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i)
+        if (i >= 8 && i < 16) {
+          fs.sources().alpha[g.cell_index(i, j, k)] = 0.8;
+          dv += (0.8 - 1.0) / dt * g.cell_volume();
+        }
+  fs.step(dt);
+  double q_in = 0.0, q_out = 0.0;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j) {
+      q_in += fs.face_velocity(0, 0, j, k) * g.h[1] * g.h[2];
+      q_out += fs.face_velocity(0, g.n[0], j, k) * g.h[1] * g.h[2];
+    }
+  EXPECT_NEAR(q_out - q_in, -dv, 1e-5 * std::abs(dv));
+}
+
+}  // namespace
+}  // namespace riprap::fluid
