@@ -89,6 +89,17 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
   return m;
 }
 
+std::string describe(const AdvanceStats& s) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "dem: %lld contact substeps, %lld free-flight steps, dt %.3g..%.3g s, %zu stones "
+                "in contact mode, %zu free, %zu contacts (max %zu), %zu list builds, %d fallbacks",
+                static_cast<long long>(s.contact_substeps), static_cast<long long>(s.free_substeps),
+                s.dt_min, s.dt_max, s.contact_mode, s.free_mode, s.contacts, s.max_contacts,
+                s.rebuilds, s.fallbacks);
+  return buf;
+}
+
 void DemState::resize(const Particles& p) {
   const std::size_t n = p.size();
   inv_mass.resize(n);

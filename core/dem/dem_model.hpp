@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "dem/contact_law.hpp"
@@ -97,6 +98,9 @@ struct AdvanceStats {
   std::size_t rebuilds = 0;           ///< neighbour-list rebuilds
   int fallbacks = 0;  ///< free-flight assumption broken: step redone in contact mode
 };
+
+/// One-line summary of an advance() call for the run log ("which steps were used").
+std::string describe(const AdvanceStats& s);
 
 /// Mutable DEM state kept between advance() calls (size follows the particles).
 struct DemState {

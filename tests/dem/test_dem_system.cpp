@@ -91,6 +91,9 @@ TEST(SubCycling, FreeFlightLandsWhereTheAnalyticTrajectorySays) {
   int free_calls = 0;
   for (int k = 0; k < 200 && std::isnan(st.landing_time[0]); ++k) {
     const AdvanceStats a = advance(m, st, p, 0.05, load);
+    if (k == 0) {
+      EXPECT_NE(describe(a).find("1 free"), std::string::npos) << describe(a);
+    }
     total.contact_substeps += a.contact_substeps;
     total.free_substeps += a.free_substeps;
     free_calls += static_cast<int>(a.free_mode);
