@@ -218,30 +218,34 @@ TEST(Walls, SphereRollsDownSlopedBedAtFiveSevenths) {
   EXPECT_TRUE(st.touching[0]);
 }
 
-TEST(Walls, EpsdRollingResistanceStopsARollingSphere) {
+TEST(Walls, RollingResistanceStopsARollingSphere) {
   // Ai et al. (2011): with EPSD the rolling torque is capped at mu_r R* F_n, so a sphere rolling
   // at v0 on a flat bed decelerates by 5/7 mu_r g and stops after v0^2 / (2 * 5/7 mu_r g)
   // (torque mu_r R m g against the rolling inertia 7/5 m R^2); without resistance it rolls on.
   const double R = 0.1, g = 9.81, v0 = 0.5, mu_r = 0.1;
-  for (bool epsd : {false, true}) {
+  // CDT applies the same torque mu_r (k_n d_n) R* = mu_r R m g while rolling (ORACLES 2.4), so
+  // the same stopping distance; near rest it chatters (torque flips with w), so the final
+  // speed is only small, not zero.
+  for (int model = 0; model < 3; ++model) {  // none, epsd, cdt
     Particles p;
     p.add_sphere(0, 0, Vec3(0, 0, R - 2e-6), 2 * R, 2650);
     p.v[0] = Vec3(v0, 0, 0);
     p.omega[0] = Vec3(0, v0 / R, 0);
     DemSpec s = collision_spec({5e10, 0.45, 2650}, 0.3, 0.5, 0.0, true);
-    if (epsd) s.stone_bed.rolling = RollingEpsd{mu_r, 0.5};
+    if (model == 1) s.stone_bed.rolling = RollingEpsd{mu_r, 0.5};
+    if (model == 2) s.stone_bed.rolling = RollingCdt{mu_r};
     const DemModel m = make_dem_model(s, p);
     DemState st;
     const auto gravity = gravity_loads(p, Vec3(0, 0, -g));
     for (int k = 0; k < 1000; ++k) advance(m, st, p, 1e-3, gravity);
     const double d_stop = v0 * v0 / (2 * 5.0 / 7.0 * mu_r * g);
-    std::printf("rolling epsd=%d: x %.4f m (stopping distance bound %.4f m), v %.2e\n", epsd,
+    std::printf("rolling model %d: x %.4f m (stopping distance %.4f m), v %.2e\n", model,
                 p.x[0].x(), d_stop, p.v[0].norm());
-    if (epsd) {
-      EXPECT_LT(p.v[0].norm(), 1e-3);
-      EXPECT_NEAR(p.x[0].x(), d_stop, 0.02 * d_stop);
-    } else {
+    if (model == 0) {
       EXPECT_NEAR(p.v[0].x(), v0, 0.01 * v0);
+    } else {
+      EXPECT_LT(p.v[0].norm(), model == 1 ? 1e-3 : 2e-2);
+      EXPECT_NEAR(p.x[0].x(), d_stop, 0.02 * d_stop);
     }
   }
 }
