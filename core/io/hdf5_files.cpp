@@ -281,8 +281,13 @@ void HistoryWriter::append(std::span<const coupling::Frame> frames) {
 
 // ---- the whole file -----------------------------------------------------------------------------
 
-void write_results_h5(const fs::path& path, const scene::Scene& sc,
-                      const coupling::OneWaySimulation& sim) {
+struct ResultsFile::Impl {
+  fs::path path, tmp;
+  Id file;
+  HistoryWriter history;
+};
+
+ResultsFile::ResultsFile(const fs::path& path, const scene::Scene& sc, std::size_t n) {
   if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0)
     throw std::runtime_error("HDF5: this HDF5 library has no deflate filter");
   const fs::path tmp = path.string() + ".tmp";
@@ -293,20 +298,51 @@ void write_results_h5(const fs::path& path, const scene::Scene& sc,
     attr_scalar<int>(file, "layout_version", H5T_NATIVE_INT, kResultsLayoutVersion);
     attr_string(file, "scene_name", sc.name);
     attr_string(file, "scene_json", sc.resolved_json);
-    write_run(file, sc, sim);
-    write_stones(file, sim);
-    HistoryWriter history(file, sim.particles().size());
-    const auto& frames = sim.frames();
-    constexpr std::size_t kBlock = 64;  // frames per append: bounded buffer, few extents
-    for (std::size_t f = 0; f < frames.size(); f += kBlock)
-      history.append(std::span(frames).subspan(f, std::min(kBlock, frames.size() - f)));
-    check(H5Fflush(file, H5F_SCOPE_LOCAL), "flush " + tmp.string());
+    const hid_t id = file;
+    impl_.reset(new Impl{path, tmp, std::move(file), HistoryWriter(id, n)});
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);
     throw;
   }
+}
+
+ResultsFile::~ResultsFile() {
+  if (!impl_) return;  // finished (renamed) or moved from
+  const fs::path tmp = impl_->tmp;
+  impl_.reset();  // closes every id before the file goes
+  std::error_code ec;
+  fs::remove(tmp, ec);
+}
+
+void ResultsFile::append(std::span<const coupling::Frame> frames) {
+  constexpr std::size_t kBlock = 64;  // frames per extent: bounded buffer
+  for (std::size_t f = 0; f < frames.size(); f += kBlock)
+    impl_->history.append(frames.subspan(f, std::min(kBlock, frames.size() - f)));
+}
+
+std::size_t ResultsFile::frames() const {
+  return impl_->history.frames();
+}
+
+void ResultsFile::finish(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+  if (!impl_) throw std::logic_error("ResultsFile::finish called twice");
+  if (impl_->history.frames() != sim.frames().size())
+    throw std::logic_error("ResultsFile::finish: " + std::to_string(impl_->history.frames()) +
+                           " frames appended, the run has " + std::to_string(sim.frames().size()));
+  write_run(impl_->file, sc, sim);
+  write_stones(impl_->file, sim);
+  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "flush " + impl_->tmp.string());
+  const fs::path tmp = impl_->tmp, path = impl_->path;
+  impl_.reset();
   fs::rename(tmp, path);
+}
+
+void write_results_h5(const fs::path& path, const scene::Scene& sc,
+                      const coupling::OneWaySimulation& sim) {
+  ResultsFile f(path, sc, sim.particles().size());
+  f.append(sim.frames());
+  f.finish(sc, sim);
 }
 
 }  // namespace riprap::io

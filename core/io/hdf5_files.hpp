@@ -52,4 +52,26 @@ class HistoryWriter {
   std::size_t n_, nf_ = 0;
 };
 
+/// results.h5 written as a run goes: created (under a temporary name) with the root attributes
+/// and an empty /history, grown by append() as frames are produced, completed with /run and
+/// /stones by finish(), which renames it to its final name. Destroyed unfinished (a run that
+/// failed), it removes the temporary file: nothing half-written is left under the final name.
+class ResultsFile {
+ public:
+  ResultsFile(const std::filesystem::path& path, const scene::Scene& scene, std::size_t n);
+  ~ResultsFile();
+  ResultsFile(const ResultsFile&) = delete;
+  ResultsFile& operator=(const ResultsFile&) = delete;
+
+  void append(std::span<const coupling::Frame> frames);
+  std::size_t frames() const;
+  /// Writes /run and /stones from the finished run (whose frames must all have been appended),
+  /// closes the file and renames it.
+  void finish(const scene::Scene& scene, const coupling::OneWaySimulation& sim);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace riprap::io

@@ -1,41 +1,78 @@
 #include "io/run_files.hpp"
 
-#include "io/hdf5_files.hpp"
-#include "io/vtk_files.hpp"
+#include <regex>
+#include <span>
 
 namespace riprap::io {
 
 namespace fs = std::filesystem;
 
-fs::path write_vtk_series(const fs::path& vtk_dir, const coupling::OneWaySimulation& sim) {
-  fs::create_directories(vtk_dir);
-  const auto& frames = sim.frames();
-  std::vector<PvdEntry> entries;
-  entries.reserve(frames.size());
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const std::string name = stones_frame_name(k);
-    write_stones_vtp(vtk_dir / name, sim.particles(), frames[k]);
-    entries.push_back({frames[k].time, name});
+namespace {
+
+/// Removes what an earlier run wrote into dir (its frames could outnumber this run's, and its
+/// results.h5 would pass for this run's if this one failed). Touches only riprap's own names.
+void remove_previous_outputs(const fs::path& dir) {
+  std::error_code ec;
+  fs::remove(dir / "results.h5", ec);
+  const fs::path vtk = dir / "vtk";
+  if (!fs::is_directory(vtk)) return;
+  const std::regex ours(R"(stones_[0-9]{6}\.vtp|stones\.pvd|bed\.vtp|.*\.tmp)");
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(vtk))
+    if (std::regex_match(e.path().filename().string(), ours)) old.push_back(e.path());
+  for (const auto& p : old) fs::remove(p, ec);
+}
+
+}  // namespace
+
+RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
+                             const coupling::OneWaySimulation& sim)
+    : dir_(dir), scene_(scene), sim_(sim) {
+  fs::create_directories(dir_);
+  remove_previous_outputs(dir_);
+  if (scene_.output.vtk) fs::create_directories(dir_ / "vtk");
+  if (scene_.output.hdf5)
+    h5_ = std::make_unique<ResultsFile>(dir_ / "results.h5", scene_, sim_.particles().size());
+}
+
+RunFileWriter::~RunFileWriter() = default;
+
+void RunFileWriter::write_new_frames() {
+  const auto& frames = sim_.frames();
+  if (frames.size() <= written_) return;
+  if (scene_.output.vtk) {
+    for (std::size_t k = written_; k < frames.size(); ++k) {
+      const std::string name = stones_frame_name(k);
+      write_stones_vtp(dir_ / "vtk" / name, sim_.particles(), frames[k]);
+      pvd_.push_back({frames[k].time, name});
+    }
   }
-  write_bed_vtp(vtk_dir / "bed.vtp", sim.model().domain, sim.model().bed_z);
-  const fs::path pvd = vtk_dir / "stones.pvd";
-  write_pvd(pvd, entries);
-  return pvd;
+  if (h5_) h5_->append(std::span(frames).subspan(written_));
+  written_ = frames.size();
+}
+
+std::vector<fs::path> RunFileWriter::finish() {
+  write_new_frames();
+  std::vector<fs::path> written;
+  if (scene_.output.vtk) {
+    const fs::path vtk = dir_ / "vtk";
+    write_bed_vtp(vtk / "bed.vtp", sim_.model().domain, sim_.model().bed_z);
+    write_pvd(vtk / "stones.pvd", pvd_);
+    written.push_back(vtk / "stones.pvd");
+    written.push_back(vtk / "bed.vtp");
+  }
+  if (h5_) {
+    h5_->finish(scene_, sim_);
+    h5_.reset();
+    written.push_back(dir_ / "results.h5");
+  }
+  return written;
 }
 
 std::vector<fs::path> write_run_files(const fs::path& dir, const scene::Scene& scene,
                                       const coupling::OneWaySimulation& sim) {
-  std::vector<fs::path> written;
-  fs::create_directories(dir);
-  if (scene.output.vtk) {
-    written.push_back(write_vtk_series(dir / "vtk", sim));
-    written.push_back(dir / "vtk" / "bed.vtp");
-  }
-  if (scene.output.hdf5) {
-    written.push_back(dir / "results.h5");
-    write_results_h5(written.back(), scene, sim);
-  }
-  return written;
+  RunFileWriter w(dir, scene, sim);
+  return w.finish();
 }
 
 }  // namespace riprap::io

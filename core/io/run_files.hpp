@@ -1,26 +1,53 @@
 #pragma once
-// The one entry point the run command calls after a run: writes the files scene.output asks for
-// into the run folder DIR (layout in docs/outputs.md):
+// The files a run writes besides summary.json, as scene.output asks (layout in docs/outputs.md):
 //   output.vtk:  DIR/vtk/stones.pvd, DIR/vtk/stones_NNNNNN.vtp (one per frame), DIR/vtk/bed.vtp
 //   output.hdf5: DIR/results.h5
-// Each file is written under a temporary name and renamed; the .pvd last, so a collection never
-// lists a frame that is not on disk. Reads the simulation, never changes it.
+// Each file is written under a temporary name and renamed; the .pvd and results.h5 are completed
+// last, so a collection never lists a frame that is not on disk and a results.h5 under its final
+// name is always complete. Reads the simulation, never changes it.
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "coupling/simulation.hpp"
+#include "io/hdf5_files.hpp"
+#include "io/vtk_files.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::io {
 
-/// Writes the VTK series and/or results.h5 of a run. Returns the paths written (the .pvd, the
-/// bed, results.h5; not every frame). Throws std::runtime_error naming the file on failure.
+/// Writes the VTK series and/or results.h5 of a finished run. Returns the paths written (the
+/// .pvd, the bed, results.h5; not every frame). Throws std::runtime_error naming the file on
+/// failure. Same files as RunFileWriter fed after the run.
 std::vector<std::filesystem::path> write_run_files(const std::filesystem::path& dir,
                                                    const scene::Scene& scene,
                                                    const coupling::OneWaySimulation& sim);
 
-/// The VTK part alone, into folder vtk_dir (created if missing). Returns the .pvd path.
-std::filesystem::path write_vtk_series(const std::filesystem::path& vtk_dir,
-                                       const coupling::OneWaySimulation& sim);
+/// The same files written while the run goes, for long runs: construct before the loop, call
+/// write_new_frames() after each advance_frame() (it writes the frames recorded since the last
+/// call), finish() after the loop. Destroyed without finish() (the run threw), it leaves the
+/// frames written so far but no stones.pvd and no results.h5 (their temporaries are removed).
+class RunFileWriter {
+ public:
+  /// sim must outlive the writer; its frames are read, never changed.
+  RunFileWriter(const std::filesystem::path& dir, const scene::Scene& scene,
+                const coupling::OneWaySimulation& sim);
+  ~RunFileWriter();
+  RunFileWriter(const RunFileWriter&) = delete;
+  RunFileWriter& operator=(const RunFileWriter&) = delete;
+
+  void write_new_frames();
+  /// Writes the rest: remaining frames, bed.vtp, stones.pvd, /run and /stones of results.h5.
+  /// Returns the paths as write_run_files does.
+  std::vector<std::filesystem::path> finish();
+
+ private:
+  std::filesystem::path dir_;
+  const scene::Scene& scene_;
+  const coupling::OneWaySimulation& sim_;
+  std::vector<PvdEntry> pvd_;
+  std::unique_ptr<ResultsFile> h5_;
+  std::size_t written_ = 0;
+};
 
 }  // namespace riprap::io

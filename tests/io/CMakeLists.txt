@@ -5,7 +5,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLP
 enable_language(C)  # FindHDF5 probes with a C compile (as in core/io)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 riprap_add_test(test_io io
-  SOURCES vtk_files_test.cpp hdf5_files_test.cpp h5py_test.cpp paraview_test.cpp
+  SOURCES vtk_files_test.cpp hdf5_files_test.cpp h5py_test.cpp run_files_test.cpp
+          paraview_test.cpp
   LIBS riprap_io_files riprap_scene VTK::CommonCore VTK::CommonDataModel VTK::IOXML
        VTK::IOXMLParser HDF5::HDF5)
 target_compile_definitions(test_io PRIVATE
