@@ -74,9 +74,13 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
     substep_error(p, st.members.front(), nd, static_cast<double>(m.time.max_substeps));
   const auto n = static_cast<std::int64_t>(nd);
   const double h = dt_outer / nd, hh = 0.5 * h;
-  st.pairs.skin = m.skin;
-  st.pairs.rebuild(p, st.members, m.r_max, st.grid);
-  ++s.rebuilds;
+  // Keep the list of the previous call if it covers the same stones and is still valid.
+  if (st.pairs.skin != m.skin || st.pairs.built_for != st.members ||
+      st.pairs.needs_rebuild(p, st.members)) {
+    st.pairs.skin = m.skin;
+    st.pairs.rebuild(p, st.members, m.r_max, st.grid);
+    ++s.rebuilds;
+  }
   bool check_slack = false;
   for (auto i : st.members) check_slack |= std::isfinite(st.slack[i]);
   for (std::int64_t k = 0; k < n; ++k) {

@@ -89,6 +89,7 @@ void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> member
   history.swap(new_history);
   x_build.resize(n);
   for (auto i : members) x_build[i] = p.x[i];
+  built_for.assign(members.begin(), members.end());
   ++builds;
 }
 

@@ -44,7 +44,8 @@ struct PairList {
   std::vector<std::uint32_t> offset;  ///< size n + 1; row i = [offset[i], offset[i+1])
   std::vector<std::uint32_t> partner;
   std::vector<ContactHistory> history;
-  std::vector<Vec3> x_build;  ///< positions at the last build (all n)
+  std::vector<Vec3> x_build;             ///< positions at the last build (all n)
+  std::vector<std::uint32_t> built_for;  ///< the members of the last build
   double skin = 0.0;
   std::size_t builds = 0;
 
