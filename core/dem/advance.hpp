@@ -66,7 +66,9 @@ inline GravityLoads gravity_loads(const Particles& p, const Vec3& g) {
   return {&p, g};
 }
 
-/// Moves every active stone from state.t to state.t + dt_outer (see the algorithm above).
+/// Moves every active stone from state.t to state.t + dt_outer (see the algorithm above) and
+/// sets state.t to the end time (set state.t before the first call if the run does not start
+/// at 0). The statistics include the work of a rolled-back attempt.
 template <LoadFunction Loads>
 AdvanceStats advance(const DemModel& m, DemState& st, Particles& p, double dt_outer, Loads&& loads);
 
