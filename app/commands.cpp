@@ -26,10 +26,15 @@ std::vector<std::string> run_warnings(const scene::Scene& sc, const coupling::On
   std::vector<std::string> w;
   const auto pr = sim.progress();
   if (pr.exited > 0) {
-    w.push_back(
-        fmt::format("{} of {} stones left the domain; they are listed with exit point and "
-                    "time, and excluded from the drift statistics",
-                    pr.exited, pr.total));
+    std::size_t rolled = 0;
+    for (const auto& tr : sim.tracks()) {
+      rolled += tr.status == coupling::StoneStatus::exited && tr.reached_bed;
+    }
+    w.push_back(fmt::format(
+        "{} of {} stones left the domain ({} of them after landing, moved along the bed by the "
+        "current); each is listed with exit point and time; drift statistics count the stones "
+        "that reached the bed inside the domain",
+        pr.exited, pr.total, rolled));
   }
   if (pr.total - pr.landed - pr.exited > 0) {
     w.push_back(fmt::format("{} stones were still in the water at the end time",
@@ -42,9 +47,11 @@ std::vector<std::string> run_warnings(const scene::Scene& sc, const coupling::On
         "output.vtk / output.hdf5: VTK and HDF5 writers are not in this version; only "
         "summary.json and report.html were written");
   }
-  w.push_back(
-      "contacts: stones do not collide in this version and the bed stops each stone at "
-      "first contact, so rest time equals settling time and the deposit has no thickness");
+  if (!sim.contacts()) {
+    w.push_back(
+        "contact model \"none\": stones do not collide and the bed stops each stone at "
+        "first contact, so rest time equals settling time and the deposit has no thickness");
+  }
   return w;
 }
 
@@ -83,9 +90,15 @@ int run_command(const RunOptions& o) {
   const scene::Scene sc = scene::load_scene_file(o.scene, o.overrides);
   const auto stones = scene::make_stones(sc);
   coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
-                                 scene::make_run_controls(sc));
-  const auto fid = coupling::choose_fidelity(sc.fluid.coupling, stones, sim.terminal_speeds(),
-                                             sc.water.depth, sc.water.present);
+                                 scene::make_run_controls(sc), scene::make_contact_setup(sc));
+  auto fid = coupling::choose_fidelity(sc.fluid.coupling, stones, sim.terminal_speeds(),
+                                       sc.water.depth, sc.water.present);
+  if (sim.contacts()) {
+    fid.contacts = fmt::format(
+        "hertz_mindlin between stones and with the bed (E = {:.3g} Pa, e = {:g}, mu = {:g}); "
+        "contact-sized steps only while stones are in or near contact",
+        sc.material.youngs_modulus, sc.material.restitution, sc.material.friction);
+  }
   fs::create_directories(o.out);
   write_status(o.out, "running", sc.name);
   io::RunFacts facts;

@@ -107,11 +107,17 @@ void run_facts(const Json& s, Data& d) {
   d.set("coupling", run["fidelity"]["coupling"].get<std::string>());
   d.set("fidelity_reason", run["fidelity"]["reason"].get<std::string>());
   d.set("contacts", run["fidelity"]["contacts"].get<std::string>());
-  d.set("time_stepping",
-        fmt::format("{}; step fraction {:g} of the relaxation time, at most {:g} s",
-                    run["time_stepping"]["integrator"].get<std::string>(),
-                    run["time_stepping"]["relaxation_fraction"].get<double>(),
-                    run["time_stepping"]["max_step"].get<double>()));
+  const Json& ts = run["time_stepping"];
+  std::string stepping = ts["integrator"].get<std::string>();
+  if (ts.contains("relaxation_fraction")) {
+    stepping += fmt::format("; step fraction {:g} of the relaxation time, at most {:g} s",
+                            ts["relaxation_fraction"].get<double>(), ts["max_step"].get<double>());
+  } else if (ts.contains("contact_substeps")) {
+    stepping += fmt::format("; {} contact substeps (smallest step {:.3g} s), {} free-flight steps",
+                            ts["contact_substeps"].get<long>(), ts["dt_min"].get<double>(),
+                            ts["free_flight_substeps"].get<long>());
+  }
+  d.set("time_stepping", stepping);
   d.set("steps", std::to_string(run["steps"].get<long>()));
   d.set("simulated_time", num(run["simulated_time"], 2));
   d.set("wall_simulation", num(s["wall_time"]["simulation_s"], 3));

@@ -184,7 +184,9 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
         break;
       case Event::bed:
         tr.status = StoneStatus::landed;
+        tr.reached_bed = true;
         tr.landing_time = tr.rest_time = t;
+        tr.at_rest = true;
         tr.landing_point = x;
         tr.landing_velocity = v;
         v.setZero();  // bed model "stop": no contact mechanics yet

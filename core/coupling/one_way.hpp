@@ -63,10 +63,12 @@ struct StoneTrack {
   bool entered = false;    ///< has a water-entry point
   double entry_time = 0.0;
   Vec3 entry_point = Vec3::Zero();
+  bool reached_bed = false;  ///< has a landing (first bed contact), even if it later left
   double landing_time = 0.0;
   Vec3 landing_point = Vec3::Zero();
   Vec3 landing_velocity = Vec3::Zero();
-  double rest_time = 0.0;
+  double rest_time = 0.0;  ///< last time a landed stone moved faster than its rest speed [s]
+  bool at_rest = false;    ///< landed and (still) below its rest speed
   double exit_time = 0.0;
   Vec3 exit_point = Vec3::Zero();
   std::int64_t steps = 0;

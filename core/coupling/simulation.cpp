@@ -9,7 +9,7 @@
 namespace riprap::coupling {
 
 OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones,
-                                   RunControls controls)
+                                   RunControls controls, ContactSetup contacts)
     : model_(std::move(model)), controls_(controls) {
   p_.reserve(stones.size());
   tracks_.resize(stones.size());
@@ -42,25 +42,59 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
   // that could never end (a guard, not a physics limit).
   time_cap_ = last_release + 20.0 * slowest_fall + 60.0;
   if (!controls_.auto_end) expected_end_ = controls_.end_time;
+  if (contacts.enabled) prepare_contacts(contacts);
   record_frame();
 }
 
 std::int64_t OneWaySimulation::steps() const {
+  if (contacts()) return totals_.particle_steps;
   std::int64_t n = 0;
   for (const auto& tr : tracks_) n += tr.steps;
   return n;
 }
 
 bool OneWaySimulation::all_settled() const {
-  return std::all_of(tracks_.begin(), tracks_.end(), [](const StoneTrack& tr) {
-    return tr.status == StoneStatus::landed || tr.status == StoneStatus::exited;
-  });
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const StoneTrack& tr = tracks_[i];
+    if (tr.status == StoneStatus::exited) continue;
+    if (tr.status != StoneStatus::landed) return false;
+    if (contacts() && p_.v[i].norm() >= rest_speed_[i]) return false;  // still rolling
+  }
+  return true;
 }
 
 void OneWaySimulation::advance_frame() {
   if (finished_) return;
   double t1 = t_ + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
+  if (contacts()) {
+    advance_with_contacts(t1);
+  } else {
+    advance_point_particles(t1);
+  }
+  t_ = t1;
+  if (controls_.auto_end && all_settled()) {
+    // Point particles end at the last event rather than at the frame boundary after it; with
+    // contacts, rest is judged at frame ends.
+    if (!contacts()) {
+      double t_last = frames_.back().time;
+      for (const auto& tr : tracks_) {
+        t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
+      }
+      t_ = t_last;
+    }
+    finished_ = true;
+  } else if (!controls_.auto_end && t_ >= controls_.end_time) {
+    finished_ = true;
+  } else if (controls_.auto_end && t_ > time_cap_) {
+    throw NumericalError("time cap", "t = " + std::to_string(t_) + " s",
+                         "stones are still moving long after their expected landing; the run "
+                         "was stopped instead of running on");
+  }
+  record_frame();
+}
+
+void OneWaySimulation::advance_point_particles(double t1) {
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
   // Stones are independent in one-way coupling; each writes only its own slots, so the result
   // does not depend on the thread count or schedule. An exception must not leave the parallel
@@ -83,23 +117,6 @@ void OneWaySimulation::advance_frame() {
     }
   }
   if (error) std::rethrow_exception(error);
-  t_ = t1;
-  if (controls_.auto_end && all_settled()) {
-    // End at the last event rather than at the frame boundary after it.
-    double t_last = 0.0;
-    for (const auto& tr : tracks_) {
-      t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
-    }
-    t_ = std::max(t_last, frames_.back().time);
-    finished_ = true;
-  } else if (!controls_.auto_end && t_ >= controls_.end_time) {
-    finished_ = true;
-  } else if (controls_.auto_end && t_ > time_cap_) {
-    throw NumericalError("time cap", "t = " + std::to_string(t_) + " s",
-                         "stones are still moving long after their expected landing; the run "
-                         "was stopped instead of running on");
-  }
-  record_frame();
 }
 
 void OneWaySimulation::record_frame() {
@@ -119,7 +136,7 @@ void OneWaySimulation::record_frame() {
                                                    p_.v[i], t_)
                                      : Vec3::Zero());
   }
-  f.contact_force.assign(tracks_.size(), Vec3::Zero());
+  f.contact_force = contacts() ? dem_state_.force : std::vector<Vec3>(tracks_.size(), Vec3::Zero());
   frames_.push_back(std::move(f));
 }
 

@@ -1,13 +1,22 @@
 #pragma once
-// The run loop. Advances every stone frame by frame (output cadence in simulated time), records
-// a frame of the state after each, and stops when every stone has landed or left the domain
-// ("auto") or at a fixed end time. With one-way coupling each stone sub-steps on its own drag
-// relaxation time inside the frame interval (see one_way.hpp).
+// The run loop of one-way coupling (the prescribed current moves the stones; the stones do not
+// move the water). It advances every stone frame by frame (output cadence in simulated time),
+// records a frame after each, and stops when every stone has landed and come to rest or left
+// the domain ("auto") or at a fixed end time. Two ways to move stones:
+//  - point particles (contact model "none"): each stone sub-steps on its own drag relaxation
+//    time with RK4 and exact event location, and the bed stops it at first contact
+//    (one_way.hpp);
+//  - with contacts (Hertz-Mindlin DEM, dem/advance.hpp): contact-sized steps only for stones in
+//    or near contact, per-stone drag-relaxation steps in free flight; stones bounce, roll and
+//    pile up on the bed. A stone released above the water falls ballistically (air drag
+//    neglected) to its exact water-entry point before it joins the DEM.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coupling/one_way.hpp"
+#include "dem/dem_model.hpp"
 #include "dem/particles.hpp"
 
 namespace riprap::coupling {
@@ -25,9 +34,14 @@ struct StoneInit {
 };
 
 struct RunControls {
-  bool auto_end = true;          ///< until every stone has landed (and rests) or exited
+  bool auto_end = true;          ///< until every stone has landed and rests, or exited
   double end_time = 0.0;         ///< fixed end [s] when !auto_end
   double frame_interval = 0.05;  ///< [s] of simulated time between recorded frames
+};
+
+struct ContactSetup {
+  bool enabled = false;
+  dem::DemSpec spec;
 };
 
 /// State of every stone at one output time (index = stone index of particles()).
@@ -35,7 +49,7 @@ struct Frame {
   double time = 0.0;
   std::vector<Vec3> x, v, omega;
   std::vector<Vec3> fluid_force;    ///< drag + buoyancy + pressure/added-mass terms [N]
-  std::vector<Vec3> contact_force;  ///< bed and stone contacts [N] (zero until DEM is wired in)
+  std::vector<Vec3> contact_force;  ///< bed and stone contacts [N]
   std::vector<StoneStatus> status;
 };
 
@@ -44,9 +58,18 @@ struct Progress {
   std::size_t landed = 0, exited = 0, total = 0;
 };
 
+/// What the contact stepping did over the run (zero without contacts).
+struct ContactTotals {
+  std::int64_t contact_substeps = 0, free_substeps = 0, particle_steps = 0;
+  double dt_min = 0.0, dt_max = 0.0;
+  std::size_t max_contacts = 0;
+  int fallbacks = 0;
+};
+
 class OneWaySimulation {
  public:
-  OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls);
+  OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls,
+                   ContactSetup contacts = {});
 
   bool finished() const { return finished_; }
   /// Advances to the next frame time (or to the end), records the frame.
@@ -55,6 +78,8 @@ class OneWaySimulation {
 
   double time() const { return t_; }
   std::int64_t steps() const;
+  bool contacts() const { return dem_model_.has_value(); }
+  const ContactTotals& contact_totals() const { return totals_; }
   /// Guard for "auto" runs: if stones are still moving at this time the run stops with an error.
   double time_cap() const { return time_cap_; }
   const OneWayModel& model() const { return model_; }
@@ -65,6 +90,10 @@ class OneWaySimulation {
   const std::vector<double>& terminal_speeds() const { return w_s_; }
 
  private:
+  void advance_point_particles(double t1);
+  void advance_with_contacts(double t1);  // contact_run.cpp
+  void land_on_deposit(double t);
+  void prepare_contacts(const ContactSetup& c);
   void record_frame();
   bool all_settled() const;
 
@@ -76,6 +105,13 @@ class OneWaySimulation {
   std::vector<Frame> frames_;
   double t_ = 0.0, expected_end_ = 0.0, time_cap_ = 0.0;
   bool finished_ = false;
+  // Contacts only:
+  std::optional<dem::DemModel> dem_model_;
+  dem::DemState dem_state_;
+  std::vector<double> join_time_;  ///< when each stone joins the DEM (release or water entry)
+  std::vector<Vec3> join_x_, join_v_;
+  std::vector<double> rest_speed_;  ///< below this a landed stone counts as at rest [m/s]
+  ContactTotals totals_;
 };
 
 }  // namespace riprap::coupling

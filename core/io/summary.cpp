@@ -36,7 +36,7 @@ const char* status_name(coupling::StoneStatus st) {
 
 struct ClassAcc {
   double diameter = 0.0, density = 0.0, mass = 0.0, w_s = 0.0, w_ref = 0.0;
-  std::size_t count = 0, landed = 0, exited = 0;
+  std::size_t count = 0, landed = 0, exited = 0, reached_bed = 0;
   Stats drift_x, drift, settling, rest;
 };
 
@@ -55,20 +55,21 @@ OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, Cla
   s["water_entry_time"] = tr.entered ? OrderedJson(tr.entry_time) : OrderedJson(nullptr);
   s["water_entry_point"] = tr.entered ? vec(tr.entry_point) : OrderedJson(nullptr);
   const bool landed = tr.status == coupling::StoneStatus::landed;
-  s["landing_time"] = landed ? OrderedJson(tr.landing_time) : OrderedJson(nullptr);
-  s["landing_point"] = landed ? vec(tr.landing_point) : OrderedJson(nullptr);
-  if (landed && tr.entered) {
+  const bool reached = tr.reached_bed;  // also a stone that landed and then rolled out
+  s["landing_time"] = reached ? OrderedJson(tr.landing_time) : OrderedJson(nullptr);
+  s["landing_point"] = reached ? vec(tr.landing_point) : OrderedJson(nullptr);
+  if (reached && tr.entered) {
     const Vec3 d = tr.landing_point - tr.entry_point;
     const double settling = tr.landing_time - tr.entry_time;
     const double rest = tr.rest_time - tr.entry_time;
     s["settling_time"] = settling;
-    s["rest_time"] = rest;
+    s["rest_time"] = tr.at_rest ? OrderedJson(rest) : OrderedJson(nullptr);
     s["drift_x"] = d.x();
     s["drift"] = std::hypot(d.x(), d.y());
     acc.drift_x.add(d.x());
     acc.drift.add(std::hypot(d.x(), d.y()));
     acc.settling.add(settling);
-    acc.rest.add(rest);
+    if (tr.at_rest) acc.rest.add(rest);
   } else {
     for (const char* k : {"settling_time", "rest_time", "drift_x", "drift"}) s[k] = nullptr;
   }
@@ -82,6 +83,7 @@ OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, Cla
       sim.model().water.present ? OrderedJson(sim.terminal_speeds()[i]) : OrderedJson(nullptr);
   acc.count += 1;
   acc.landed += landed;
+  acc.reached_bed += reached;
   acc.exited += exited;
   return s;
 }
@@ -95,6 +97,7 @@ OrderedJson class_json(int cls, const ClassAcc& a) {
   c["count"] = a.count;
   c["landed"] = a.landed;
   c["exited"] = a.exited;
+  c["reached_bed"] = a.reached_bed;
   c["terminal_speed"] = a.w_s > 0.0 ? OrderedJson(a.w_s) : OrderedJson(nullptr);
   c["terminal_speed_schiller_naumann"] =
       a.w_ref > 0.0 ? OrderedJson(a.w_ref) : OrderedJson(nullptr);
@@ -165,9 +168,23 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
                      {"group_size", facts.fidelity.group_size},
                      {"fallout_height", facts.fidelity.fallout_height},
                      {"cloud_effects_ignored", facts.fidelity.cloud_effects_ignored}};
-  run["time_stepping"] = {{"integrator", "rk4, per-stone step from the drag relaxation time"},
-                          {"relaxation_fraction", sc.time.relaxation_fraction},
-                          {"max_step", sc.time.max_step}};
+  if (sim.contacts()) {
+    const auto& c = sim.contact_totals();
+    run["time_stepping"] = {
+        {"integrator",
+         "velocity Verlet with exact drag half-kicks; contact steps only near contacts, per-stone "
+         "drag-relaxation steps in free flight"},
+        {"contact_substeps", c.contact_substeps},
+        {"free_flight_substeps", c.free_substeps},
+        {"dt_min", c.dt_min},
+        {"dt_max", c.dt_max},
+        {"max_contacts", c.max_contacts},
+        {"fallbacks", c.fallbacks}};
+  } else {
+    run["time_stepping"] = {{"integrator", "rk4, per-stone step from the drag relaxation time"},
+                            {"relaxation_fraction", sc.time.relaxation_fraction},
+                            {"max_step", sc.time.max_step}};
+  }
   run["steps"] = sim.steps();
   run["frames"] = sim.frames().size();
   run["simulated_time"] = sim.time();

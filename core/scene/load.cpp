@@ -60,7 +60,9 @@ void read_fluid(const ObjectReader& top, Scene& s) {
 
 void read_time(const ObjectReader& top, Scene& s) {
   if (!top.given("time")) return;
-  const ObjectReader r(top.at("time"), top.ptr("time"), {"end", "relaxation_fraction", "max_step"});
+  const ObjectReader r(top.at("time"), top.ptr("time"),
+                       {"end", "relaxation_fraction", "max_step", "dem_step"});
+  s.contact.dem.time.dem_step = r.number("dem_step", 0.0, Range::non_negative("s"));
   if (r.given("end")) {
     const Json& v = r.at("end");
     if (v.is_string() && v.get<std::string>() == "auto") {
@@ -92,7 +94,7 @@ Scene parse(const Json& j) {
   const ObjectReader top(
       j, "",
       {"name", "description", "seed", "gravity", "water", "current", "domain", "bed", "material",
-       "stones", "release", "fluid", "time", "output", "check"});
+       "stones", "release", "fluid", "contact", "time", "output", "check"});
   Scene s;
   read_top(top, s);
   read_water(top, s);
@@ -102,6 +104,7 @@ Scene parse(const Json& j) {
   read_bed(top, s);
   read_material(top, s);
   read_time(top, s);
+  read_contact(top, s);  // after material and time
   read_output(top, s);
   read_release(top, s);  // needs stones and water
   read_domain(top, s);   // default extent follows the release point

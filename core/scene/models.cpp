@@ -26,4 +26,11 @@ coupling::RunControls make_run_controls(const Scene& s) {
   return rc;
 }
 
+coupling::ContactSetup make_contact_setup(const Scene& s) {
+  coupling::ContactSetup c;
+  c.enabled = s.contact.enabled;
+  c.spec = s.contact.dem;
+  return c;
+}
+
 }  // namespace riprap::scene

@@ -11,6 +11,7 @@
 #include "coupling/fidelity.hpp"
 #include "coupling/one_way.hpp"
 #include "coupling/simulation.hpp"
+#include "dem/dem_model.hpp"
 #include "fluid/current.hpp"
 
 namespace riprap::scene {
@@ -52,6 +53,16 @@ struct MaterialSpec {
   double rolling_friction = 0.1;
 };
 
+/// The "contact" section: stone-stone and stone-bed contact mechanics.
+struct ContactSceneSpec {
+  /// "model": "none" (default in this version: point particles, the bed stops a stone at first
+  /// contact) or "hertz_mindlin" (DEM contacts). "none" stays the default until resting stones
+  /// sleep: a 277-stone DEM run on the bed costs minutes, and in a current that is uniform down
+  /// to the bed landed spheres roll on and leave the domain.
+  bool enabled = false;
+  dem::DemSpec dem;  ///< materials, laws, bed plane and steps for the DEM
+};
+
 struct FluidSpec {
   coupling::CouplingRequest coupling = coupling::CouplingRequest::automatic;
   coupling::DragLaw drag = coupling::SchillerNaumann{};
@@ -83,6 +94,7 @@ struct Scene {
   StonesSpec stones;
   ReleaseSpec release;
   FluidSpec fluid;
+  ContactSceneSpec contact;
   TimeSpec time;
   OutputSpec output;
   std::string resolved_json;  ///< the scene as run (overrides applied, comments stripped)
@@ -100,5 +112,7 @@ std::vector<coupling::StoneInit> make_stones(const Scene& s);
 /// The one-way model and run controls of the scene.
 coupling::OneWayModel make_one_way_model(const Scene& s);
 coupling::RunControls make_run_controls(const Scene& s);
+/// The contact setup of the run loop (disabled for "contact": {"model": "none"}).
+coupling::ContactSetup make_contact_setup(const Scene& s);
 
 }  // namespace riprap::scene

@@ -117,6 +117,32 @@ void read_material(const ObjectReader& top, Scene& s) {
   m.rolling_friction = r.number("rolling_friction", m.rolling_friction, Range::non_negative());
 }
 
+void read_contact(const ObjectReader& top, Scene& s) {
+  dem::DemSpec& d = s.contact.dem;
+  const MaterialSpec& m = s.material;
+  d.stone = {m.youngs_modulus, m.poisson_ratio};
+  d.bed_material = d.wall_material = d.stone;  // bed and walls of the same rock
+  std::string rolling = "epsd";
+  double rolling_damping = 0.5;
+  bool limit_force = false;
+  if (top.given("contact")) {
+    const ObjectReader r(top.at("contact"), top.ptr("contact"),
+                         {"model", "rolling", "rolling_damping", "limit_force"});
+    s.contact.enabled = r.choice("model", "none", {"none", "hertz_mindlin"}) == "hertz_mindlin";
+    rolling = r.choice("rolling", rolling, {"epsd", "cdt", "none"});
+    rolling_damping = r.number("rolling_damping", rolling_damping, Range::closed(0.0, 10.0));
+    limit_force = r.boolean("limit_force", limit_force);
+  }
+  dem::ContactSpec c;
+  c.restitution = m.restitution;
+  c.friction = m.friction;
+  c.limit_force = limit_force;
+  if (rolling == "epsd") c.rolling = dem::RollingEpsd{m.rolling_friction, rolling_damping, false};
+  if (rolling == "cdt") c.rolling = dem::RollingCdt{m.rolling_friction, false};
+  d.stone_stone = d.stone_bed = d.stone_wall = c;
+  d.bed = dem::BedPlane{};  // flat bed at z = 0; the domain's sides are open (stones exit)
+}
+
 void read_domain(const ObjectReader& top, Scene& s) {
   // Default: generous around the release point, so that drift is rarely cut off.
   const Vec3 c = s.release.preset == Preset::explicit_list && !s.release.stones.empty()

@@ -10,6 +10,7 @@ void read_stones(const ObjectReader& top, Scene& s);
 void read_current(const ObjectReader& top, Scene& s);
 void read_bed(const ObjectReader& top, Scene& s);
 void read_material(const ObjectReader& top, Scene& s);
+void read_contact(const ObjectReader& top, Scene& s);
 void read_release(const ObjectReader& top, Scene& s);
 void read_domain(const ObjectReader& top, Scene& s);
 /// Checks across sections: release inside water and domain, stones smaller than the depth,

@@ -40,7 +40,8 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("riprap_test_" + name + "_" + std::to_string(getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("riprap_test_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -122,7 +123,8 @@ TEST(Cli, PaperSampleReproducesTheStudysTrends) {
   // lag) and above 60 % of it.
   for (const auto& st : s["stones"]) {
     if (st["status"] != "landed") continue;
-    const double fall = st["water_entry_point"][2].get<double>() - 0.5 * st["diameter"].get<double>();
+    const double fall =
+        st["water_entry_point"][2].get<double>() - 0.5 * st["diameter"].get<double>();
     const double limit = 2.0 * fall / st["terminal_speed"].get<double>();
     EXPECT_LT(st["drift_x"].get<double>(), limit) << "stone " << st["id"];
     EXPECT_GT(st["drift_x"].get<double>(), 0.6 * limit) << "stone " << st["id"];

@@ -1,0 +1,179 @@
+// The contact path of the run loop (see simulation.hpp): stones join the DEM when they are
+// released under water or reach the surface, the DEM advances them between join events with the
+// current's loads, and landing, exit and rest are read off after each advance.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "coupling/simulation.hpp"
+#include "dem/advance.hpp"
+
+namespace riprap::coupling {
+
+namespace {
+
+// Time for a ballistic fall (gravity g, g_z < 0) from height z0 with vertical speed vz to reach
+// the surface at `depth` below it: root of z0 + vz t + g_z t^2 / 2 = depth.
+double time_to_surface(double z0, double vz, double gz, double depth) {
+  const double disc = vz * vz - 2.0 * gz * (z0 - depth);
+  return (-vz - std::sqrt(std::max(disc, 0.0))) / gz;
+}
+
+// Centre position where a stone that ended at x with velocity v crossed out of the domain box.
+Vec3 exit_point(const Box2& b, const Vec3& x, const Vec3& v) {
+  double s = 0.0;  // how far back along v the boundary lies, in units of v (seconds)
+  if (x.x() > b.x1 && v.x() > 0.0) s = std::max(s, (x.x() - b.x1) / v.x());
+  if (x.x() < b.x0 && v.x() < 0.0) s = std::max(s, (x.x() - b.x0) / v.x());
+  if (x.y() > b.y1 && v.y() > 0.0) s = std::max(s, (x.y() - b.y1) / v.y());
+  if (x.y() < b.y0 && v.y() < 0.0) s = std::max(s, (x.y() - b.y0) / v.y());
+  return x - s * v;
+}
+
+}  // namespace
+
+void OneWaySimulation::prepare_contacts(const ContactSetup& c) {
+  dem_model_ = dem::make_dem_model(c.spec, p_);
+  dem_state_.resize(p_);
+  dem_state_.t = 0.0;
+  const std::size_t n = p_.size();
+  join_time_.resize(n);
+  join_x_.resize(n);
+  join_v_.resize(n);
+  rest_speed_.resize(n);
+  const Vec3 g = model_.gravity;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x0 = p_.x[i], v0 = p_.v[i];
+    double te = 0.0;
+    if (model_.water.present && x0.z() >= model_.water.depth) {
+      te = time_to_surface(x0.z(), v0.z(), g.z(), model_.water.depth);
+    }
+    join_time_[i] = tracks_[i].release_time + te;
+    join_x_[i] = x0 + te * v0 + 0.5 * te * te * g;
+    join_v_[i] = v0 + te * g;
+    const double d = 2.0 * p_.radius[i];
+    rest_speed_[i] = 0.01 * (model_.water.present ? w_s_[i] : std::sqrt(g.norm() * d));
+  }
+}
+
+// A stone that comes down on the deposit may never touch the bed itself: it lands when it first
+// touches a stone that has landed (the deposit is part of the bed it builds), stamped at the end
+// of the outer step. Touching pairs are read off the DEM's Verlet list (every touching pair is
+// listed: touching stones take contact steps).
+void OneWaySimulation::land_on_deposit(double t) {
+  const dem::PairList& pl = dem_state_.pairs;
+  if (pl.offset.size() != p_.size() + 1) return;
+  const auto touches = [&](std::size_t i, std::size_t j) {
+    return (p_.x[i] - p_.x[j]).squaredNorm() < std::pow(p_.radius[i] + p_.radius[j], 2);
+  };
+  const auto land = [&](std::size_t i) {
+    StoneTrack& tr = tracks_[i];
+    tr.status = StoneStatus::landed;
+    tr.reached_bed = true;
+    tr.landing_time = tr.rest_time = t;
+    tr.landing_point = p_.x[i];
+  };
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::uint32_t k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
+      const std::size_t j = pl.partner[k];
+      if (p_.active[i] == 0 || p_.active[j] == 0 || !touches(i, j)) continue;
+      const bool li = tracks_[i].status == StoneStatus::landed;
+      const bool lj = tracks_[j].status == StoneStatus::landed;
+      if (li && !lj && tracks_[j].status == StoneStatus::moving) land(j);
+      if (lj && !li && tracks_[i].status == StoneStatus::moving) land(i);
+    }
+  }
+}
+
+void OneWaySimulation::advance_with_contacts(double t1) {
+  const OneWayModel& m = model_;
+  auto loads = [&](std::size_t i, const Vec3& x, const Vec3& v, double t) {
+    dem::ParticleLoad l;
+    const double mass = p_.mass[i];
+    if (!m.water.present || x.z() >= m.water.depth) {  // in air: weight only
+      l.force = mass * m.gravity;
+      return l;
+    }
+    const double rho = m.water.density, vol = sphere_volume(2.0 * p_.radius[i]);
+    const Vec3 u = m.current.velocity(x, t);
+    l.drag_coeff =
+        drag_beta(m.drag, {2.0 * p_.radius[i], (u - v).norm(), rho, m.water.viscosity, 1.0});
+    l.fluid_velocity = u;
+    l.added_mass = m.added_mass * rho * vol;
+    l.force = (mass - rho * vol) * m.gravity +
+              (1.0 + m.added_mass) * rho * vol * m.current.acceleration(x, t);
+    return l;
+  };
+  const double eps = 1e-12 * std::max(1.0, t1);
+  double t = t_;
+  while (t < t1 - eps) {
+    double t_next = t1;
+    bool any_active = false;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      StoneTrack& tr = tracks_[i];
+      if (tr.status == StoneStatus::pending && tr.release_time <= t + eps) {
+        tr.status = StoneStatus::moving;
+        tr.submerged = m.water.present && p_.x[i].z() < m.water.depth;
+      }
+      const bool joined =
+          p_.active[i] != 0 || tr.status == StoneStatus::exited || tr.status == StoneStatus::landed;
+      if (!joined && tr.status == StoneStatus::moving && join_time_[i] <= t + eps) {
+        p_.x[i] = join_x_[i];
+        p_.v[i] = join_v_[i];
+        p_.active[i] = 1;
+        tr.entered = true;
+        tr.submerged = m.water.present;
+        tr.entry_time = join_time_[i];
+        tr.entry_point = join_x_[i];
+      } else if (!joined) {
+        t_next = std::min(t_next, std::max(join_time_[i], tr.release_time));
+        if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
+          const double s = t - tr.release_time;
+          const Vec3 v0 = join_v_[i] - (join_time_[i] - tr.release_time) * m.gravity;
+          p_.x[i] = tr.release_point + s * v0 + 0.5 * s * s * m.gravity;
+          p_.v[i] = v0 + s * m.gravity;
+        }
+      }
+      any_active |= p_.active[i] != 0;
+    }
+    if (any_active) {
+      const dem::AdvanceStats st = dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads);
+      totals_.contact_substeps += st.contact_substeps;
+      totals_.free_substeps += st.free_substeps;
+      totals_.particle_steps += st.particle_steps;
+      totals_.max_contacts = std::max(totals_.max_contacts, st.max_contacts);
+      totals_.fallbacks += st.fallbacks;
+      if (st.dt_max > 0.0) {
+        totals_.dt_min = totals_.dt_min > 0.0 ? std::min(totals_.dt_min, st.dt_min) : st.dt_min;
+        totals_.dt_max = std::max(totals_.dt_max, st.dt_max);
+      }
+    } else {
+      dem_state_.t = t_next;
+    }
+    t = t_next;
+    land_on_deposit(t);
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      if (p_.active[i] == 0) continue;
+      StoneTrack& tr = tracks_[i];
+      if (tr.status == StoneStatus::moving && std::isfinite(dem_state_.landing_time[i])) {
+        tr.status = StoneStatus::landed;
+        tr.reached_bed = true;
+        tr.landing_time = tr.rest_time = dem_state_.landing_time[i];
+        tr.landing_point = dem_state_.landing_position[i];
+      }
+      if (!m.domain.contains(p_.x[i])) {
+        tr.status = StoneStatus::exited;
+        tr.at_rest = false;
+        tr.exit_point = exit_point(m.domain, p_.x[i], p_.v[i]);
+        tr.exit_time = t - (p_.x[i] - tr.exit_point).norm() / std::max(p_.v[i].norm(), 1e-300);
+        p_.active[i] = 0;
+        continue;
+      }
+      if (tr.status == StoneStatus::landed) {
+        tr.at_rest = p_.v[i].norm() < rest_speed_[i];
+        if (!tr.at_rest) tr.rest_time = t;
+      }
+    }
+  }
+}
+
+}  // namespace riprap::coupling
