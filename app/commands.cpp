@@ -11,6 +11,7 @@
 #include "common/timer.hpp"
 #include "coupling/fidelity.hpp"
 #include "coupling/simulation.hpp"
+#include "io/run_files.hpp"
 #include "io/summary.hpp"
 #include "render/report.hpp"
 #include "scene/scene.hpp"
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> run_warnings(const scene::Scene& sc, const coupling::OneWaySimulation& sim,
+std::vector<std::string> run_warnings(const coupling::OneWaySimulation& sim,
                                       const coupling::FidelityChoice& fid) {
   std::vector<std::string> w;
   const auto pr = sim.progress();
@@ -42,11 +43,6 @@ std::vector<std::string> run_warnings(const scene::Scene& sc, const coupling::On
   }
   if (fid.cloud_effects_ignored)
     w.push_back("collective (cloud) settling not modelled: " + fid.reason);
-  if (sc.output.vtk || sc.output.hdf5) {
-    w.push_back(
-        "output.vtk / output.hdf5: VTK and HDF5 writers are not in this version; only "
-        "summary.json and report.html were written");
-  }
   if (!sim.contacts()) {
     w.push_back(
         "contact model \"none\": stones do not collide and the bed stops each stone at "
@@ -105,22 +101,29 @@ int run_command(const RunOptions& o) {
   facts.fidelity = fid;
   try {
     ProgressPrinter progress(o.quiet);
-    {
-      ScopedTimer timer(facts.wall.simulation);
-      while (!sim.finished()) {
+    io::RunFileWriter files(o.out, sc, sim);  // VTK series and results.h5, as output asks
+    while (!sim.finished()) {
+      {
+        ScopedTimer timer(facts.wall.simulation);
         sim.advance_frame();
-        progress.update(sim.progress());
       }
+      ScopedTimer timer(facts.wall.output);
+      files.write_new_frames();
+      progress.update(sim.progress());
+    }
+    {
+      ScopedTimer timer(facts.wall.output);
+      files.finish();
     }
     progress.update(sim.progress(), true);
-    facts.warnings = run_warnings(sc, sim, fid);
+    facts.warnings = run_warnings(sim, fid);
     const double t_out = wall_seconds();
     facts.wall.total = t_out - t_start;
     io::OrderedJson summary = io::make_summary(sc, sim, facts);
     io::write_text_atomic(o.out / "summary.json", summary.dump(2) + "\n");
     if (sc.output.report)
       io::write_text_atomic(o.out / "report.html", render::render_report(summary));
-    facts.wall.output = wall_seconds() - t_out;
+    facts.wall.output += wall_seconds() - t_out;
     facts.wall.total = wall_seconds() - t_start;
     summary["wall_time"] = {{"total_s", facts.wall.total},
                             {"simulation_s", facts.wall.simulation},
