@@ -116,6 +116,9 @@ int main(int argc, char** argv) {
     io::write_run_files(argv[3], sc, *sim);
     std::printf("files left in %s\n", argv[3]);
   }
+  std::printf(
+      "the 10 %% target holds for runs of at least %.2f s cpu (%.2f s wall) with this output\n",
+      10.0 * both.cpu_s, 10.0 * both.wall_s);
   std::printf("target: writing adds < 10 %% to the run: cpu %s, wall %s\n",
               both.cpu_s < 0.1 * run_cpu ? "met" : "NOT met",
               both.wall_s < 0.1 * run_s ? "met" : "NOT met");
