@@ -7,7 +7,9 @@
 // figures swing with the load, the CPU figures much less. The run uses OpenMP over stones, the
 // writers one thread, so the CPU ratio is the fair one for "work added"; the wall ratio is what
 // a user waits on an idle machine with as many cores as OMP threads.
-// Usage: bench_io [scene.json] [repetitions] [keep_dir]  (keep_dir: also leave the files there)
+// Usage: bench_io [scene.json] [repetitions] [keep_dir] [key=value ...]
+//   keep_dir: also leave the files there; key=value: scene overrides as with riprap run --set
+//   (e.g. contact.model=hertz_mindlin for the run with contacts).
 #include <time.h>
 #include <unistd.h>
 
@@ -72,12 +74,16 @@ WriteTiming time_writes(const fs::path& dir, scene::Scene sc, const coupling::On
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : RIPRAP_SOURCE_DIR "/samples/paper-2.00.json";
-  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 7;
-  const scene::Scene sc = scene::load_scene_file(path);
+  std::vector<std::string> pos, overrides;
+  for (int i = 1; i < argc; ++i)
+    (std::string(argv[i]).find('=') != std::string::npos ? overrides : pos).push_back(argv[i]);
+  const std::string path = pos.size() > 0 ? pos[0] : RIPRAP_SOURCE_DIR "/samples/paper-2.00.json";
+  const int reps = pos.size() > 1 ? std::max(1, std::atoi(pos[1].c_str())) : 7;
+  const scene::Scene sc = scene::load_scene_file(path, overrides);
   const auto stones = scene::make_stones(sc);
-  std::printf("bench_io: %s (%s), %zu stones, %g frames/s, %d repetitions\n", sc.name.c_str(),
-              path.c_str(), stones.size(), sc.output.frames_per_second, reps);
+  std::printf("bench_io: %s (%s), %zu stones, %g frames/s, %d repetitions, contacts %s\n",
+              sc.name.c_str(), path.c_str(), stones.size(), sc.output.frames_per_second, reps,
+              sc.contact.enabled ? "on" : "off");
 
   std::vector<double> run_t, run_c;
   std::unique_ptr<coupling::OneWaySimulation> sim;
@@ -112,9 +118,9 @@ int main(int argc, char** argv) {
   row("both (write_run_files)", both);
   std::printf("%zu frames of %zu stones: %.3f ms (cpu) per frame for both files\n", nf,
               stones.size(), 1e3 * both.cpu_s / static_cast<double>(nf));
-  if (argc > 3) {
-    io::write_run_files(argv[3], sc, *sim);
-    std::printf("files left in %s\n", argv[3]);
+  if (pos.size() > 2) {
+    io::write_run_files(pos[2], sc, *sim);
+    std::printf("files left in %s\n", pos[2].c_str());
   }
   std::printf(
       "the 10 %% target holds for runs of at least %.2f s cpu (%.2f s wall) with this output\n",
