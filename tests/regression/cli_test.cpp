@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -140,6 +141,30 @@ TEST(Cli, PaperSampleReproducesTheStudysTrends) {
   EXPECT_EQ(slurp(out / "report.html"), html);
   EXPECT_EQ(Json::parse(slurp(out / "status.json"))["state"], "done");
   fs::remove_all(out);
+}
+
+TEST(Cli, PaperSweepDriftGrowsWithCurrentSettlingBarelyChanges) {
+  // The study: "drift of every size class increases with current speed" (reproduced) and "for a
+  // given size, settling time increases with current speed". For stones settling individually
+  // the current changes settling time only through the quadratic drag coupling, by under 1 %
+  // between 1 and 2 m/s (SPEC.md "Settling time vs current"); a larger effect needs cloud effects.
+  std::vector<Json> runs;
+  for (const char* v : {"1.00", "1.25", "1.50", "2.00"}) {
+    const fs::path out = scratch(std::string("sweep") + v);
+    runs.push_back(run_sample(std::string("paper-") + v + ".json", out));
+    fs::remove_all(out);
+  }
+  for (std::size_t c = 0; c < 5; ++c) {
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+      EXPECT_GT(runs[k]["classes"][c]["drift_x"]["mean"].get<double>(),
+                runs[k - 1]["classes"][c]["drift_x"]["mean"].get<double>()) << "class " << c;
+      EXPECT_GE(runs[k]["classes"][c]["settling_time"]["mean"].get<double>(),
+                runs[k - 1]["classes"][c]["settling_time"]["mean"].get<double>()) << "class " << c;
+    }
+    const double t1 = runs.front()["classes"][c]["settling_time"]["mean"].get<double>();
+    const double t2 = runs.back()["classes"][c]["settling_time"]["mean"].get<double>();
+    EXPECT_LT(t2 / t1 - 1.0, 0.01) << "class " << c;
+  }
 }
 
 TEST(Cli, DragOverrideChangesSettlingAsTheLawsTerminalSpeeds) {
