@@ -71,6 +71,38 @@ WriteTiming time_writes(const fs::path& dir, scene::Scene sc, const coupling::On
   return {median(t), median(c), bytes};
 }
 
+/// As the run command does it: RunFileWriter fed after every frame of a fresh run; only the
+/// writer's calls are timed (the run between them is not).
+WriteTiming time_streamed(const fs::path& dir, const scene::Scene& sc,
+                          const std::vector<coupling::StoneInit>& stones, int reps) {
+  std::vector<double> t, c;
+  std::uintmax_t bytes = 0;
+  for (int r = 0; r < reps; ++r) {
+    fs::remove_all(dir);
+    coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
+                                   scene::make_run_controls(sc));
+    double wall = 0.0, cpu = 0.0;
+    auto timed = [&](auto&& f) {
+      const double t0 = wall_seconds(), c0 = cpu_seconds();
+      f();
+      cpu += cpu_seconds() - c0;
+      wall += wall_seconds() - t0;
+    };
+    std::unique_ptr<io::RunFileWriter> w;
+    timed([&] { w = std::make_unique<io::RunFileWriter>(dir, sc, sim); });
+    while (!sim.finished()) {
+      sim.advance_frame();
+      timed([&] { w->write_new_frames(); });
+    }
+    timed([&] { w->finish(); });
+    t.push_back(wall);
+    c.push_back(cpu);
+    bytes = folder_bytes(dir);
+  }
+  fs::remove_all(dir);
+  return {median(t), median(c), bytes};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,6 +135,7 @@ int main(int argc, char** argv) {
   const WriteTiming vtk = time_writes(dir, sc, *sim, true, false, reps);
   const WriteTiming h5 = time_writes(dir, sc, *sim, false, true, reps);
   const WriteTiming both = time_writes(dir, sc, *sim, true, true, reps);
+  const WriteTiming streamed = time_streamed(dir, sc, stones, reps);
 
   std::printf("%-36s %9s %9s %8s %9s %9s\n", "what", "wall [s]", "cpu [s]", "MiB", "wall/run",
               "cpu/run");
@@ -116,6 +149,7 @@ int main(int argc, char** argv) {
   row("VTK series (pvd + vtp frames + bed)", vtk);
   row("results.h5", h5);
   row("both (write_run_files)", both);
+  row("both, streamed (RunFileWriter)", streamed);
   std::printf("%zu frames of %zu stones: %.3f ms (cpu) per frame for both files\n", nf,
               stones.size(), 1e3 * both.cpu_s / static_cast<double>(nf));
   if (pos.size() > 2) {

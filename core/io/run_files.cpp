@@ -47,8 +47,12 @@ void RunFileWriter::write_new_frames() {
       pvd_.push_back({frames[k].time, name});
     }
   }
-  if (h5_) h5_->append(std::span(frames).subspan(written_));
   written_ = frames.size();
+  // results.h5 in blocks: one extent change per dataset and block, not per frame (bench/io:
+  // appending frame by frame cost 60 % more than one append after the run).
+  constexpr std::size_t kH5Block = 32;
+  if (h5_ && frames.size() - h5_->frames() >= kH5Block)
+    h5_->append(std::span(frames).subspan(h5_->frames()));
 }
 
 std::vector<fs::path> RunFileWriter::finish() {
@@ -62,6 +66,7 @@ std::vector<fs::path> RunFileWriter::finish() {
     written.push_back(vtk / "bed.vtp");
   }
   if (h5_) {
+    h5_->append(std::span(sim_.frames()).subspan(h5_->frames()));
     h5_->finish(scene_, sim_);
     h5_.reset();
     written.push_back(dir_ / "results.h5");
