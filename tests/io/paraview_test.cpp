@@ -66,7 +66,10 @@ TEST(ParaView, PvbatchOpensTheSeriesWithTheRunsTimesCountsAndArrays) {
   std::ifstream log(r.dir / "pvbatch.log");
   std::stringstream log_text;
   log_text << log.rdbuf();
-  ASSERT_EQ(rc, 0) << cmd << "\n" << log_text.str();
+  ASSERT_EQ(rc, 0) << cmd << "\n"
+                   << log_text.str()
+                   << "\n(no paraview.simple? run scripts/setup-paraview, or set "
+                      "RIPRAP_PARAVIEW_PYTHONPATH)";
   std::ifstream in(out);
   ASSERT_TRUE(in) << "pvbatch wrote no result\n" << log_text.str();
   const auto j = nlohmann::json::parse(in);
