@@ -124,6 +124,7 @@ void OneWaySimulation::advance_with_contacts(double t1) {
         tr.submerged = m.water.present;
         tr.entry_time = join_time_[i];
         tr.entry_point = join_x_[i];
+        tr.entry_velocity = join_v_[i];
       } else if (!joined) {
         t_next = std::min(t_next, std::max(join_time_[i], tr.release_time));
         if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames

@@ -58,7 +58,8 @@ void check_finite(const StepEnd& e, std::int64_t id, double t) {
   }
 }
 
-void start_stone(const OneWayModel& m, const Vec3& x, StoneTrack& tr) {
+void start_stone(const OneWayModel& m, const Vec3& x, const Vec3& v, StoneTrack& tr) {
+  tr.release_velocity = v;
   tr.status = StoneStatus::moving;
   tr.release_point = x;
   tr.submerged = m.water.present && x.z() < m.water.depth;
@@ -67,6 +68,7 @@ void start_stone(const OneWayModel& m, const Vec3& x, StoneTrack& tr) {
     tr.entered = true;
     tr.entry_time = tr.release_time;
     tr.entry_point = x;
+    tr.entry_velocity = tr.release_velocity;
   }
 }
 
@@ -127,7 +129,7 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
                    Vec3& x, Vec3& v, StoneTrack& tr) {
   if (tr.status == StoneStatus::pending) {
     if (tr.release_time >= t1) return;
-    start_stone(m, x, tr);
+    start_stone(m, x, v, tr);
   }
   if (tr.status != StoneStatus::moving) return;
   double t = std::max(t0, tr.release_time);
@@ -181,6 +183,7 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
         tr.submerged = tr.entered = true;
         tr.entry_time = t;
         tr.entry_point = x;
+        tr.entry_velocity = v;
         break;
       case Event::bed:
         tr.status = StoneStatus::landed;

@@ -59,10 +59,12 @@ struct StoneTrack {
   StoneStatus status = StoneStatus::pending;
   double release_time = 0.0;
   Vec3 release_point = Vec3::Zero();
+  Vec3 release_velocity = Vec3::Zero();
   bool submerged = false;  ///< centre below the surface (always true when released under water)
   bool entered = false;    ///< has a water-entry point
   double entry_time = 0.0;
   Vec3 entry_point = Vec3::Zero();
+  Vec3 entry_velocity = Vec3::Zero();
   bool reached_bed = false;  ///< has a landing (first bed contact), even if it later left
   double landing_time = 0.0;
   Vec3 landing_point = Vec3::Zero();

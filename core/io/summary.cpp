@@ -54,6 +54,7 @@ OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, Cla
   s["release_point"] = vec(tr.release_point);
   s["water_entry_time"] = tr.entered ? OrderedJson(tr.entry_time) : OrderedJson(nullptr);
   s["water_entry_point"] = tr.entered ? vec(tr.entry_point) : OrderedJson(nullptr);
+  s["water_entry_velocity"] = tr.entered ? vec(tr.entry_velocity) : OrderedJson(nullptr);
   const bool landed = tr.status == coupling::StoneStatus::landed;
   const bool reached = tr.reached_bed;  // also a stone that landed and then rolled out
   s["landing_time"] = reached ? OrderedJson(tr.landing_time) : OrderedJson(nullptr);
@@ -124,7 +125,7 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
   s["drag"] = std::string(coupling::drag_name(sc.fluid.drag));
   s["drag_reference"] = std::string(coupling::drag_reference(sc.fluid.drag));
   s["added_mass"] = sc.fluid.added_mass;
-  const char* presets[] = {"point", "bag", "explicit"};
+  const char* presets[] = {"point", "bag", "explicit", "grab"};
   s["release"] = {{"preset", presets[static_cast<int>(sc.release.preset)]},
                   {"position", vec(sc.release.position)}};
   s["domain"] = {{"x", {sc.domain.x0, sc.domain.x1}}, {"y", {sc.domain.y0, sc.domain.y1}}};

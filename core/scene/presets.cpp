@@ -5,6 +5,7 @@
 //  bag      a net bag: every stone at once, packed without overlap in a sphere whose size gives
 //           the requested solid fraction (random sequential addition, largest first; RSA jams
 //           near 0.38 in a sphere, hence solid_fraction <= 0.4).
+//  grab     a clamshell bucket of given capacity: see grab_stones().
 //  explicit each stone as listed.
 // Stone ids run 0..N-1 in gradation-class order, whatever the release order.
 #include <algorithm>
@@ -75,8 +76,32 @@ void release_point(const Scene& s, std::vector<coupling::StoneInit>& st) {
 
 // Random sequential addition in a sphere of radius R around the centre; cell list of size d_max
 // so each trial checks only the 27 neighbouring cells.
+// Container of the packing, centred on `centre`: a sphere of radius R (box == false) or an
+// axis-aligned box of half extents h (box == true).
+struct Container {
+  bool box = false;
+  double R = 0.0;
+  Vec3 h = Vec3::Zero();
+  double bound() const { return box ? h.maxCoeff() : R; }
+  // A uniform random centre offset for a stone of radius r, or false when none fits.
+  bool sample(double r, Rng& rng, Vec3& off) const {
+    if (box) {
+      const Vec3 room = h - Vec3::Constant(r);
+      if (room.minCoeff() <= 0.0) return false;
+      off = Vec3(rng.uniform(-room.x(), room.x()), rng.uniform(-room.y(), room.y()),
+                 rng.uniform(-room.z(), room.z()));
+      return true;
+    }
+    const double reach = R - r;
+    if (reach <= 0.0) return false;
+    off = Vec3(rng.uniform(-reach, reach), rng.uniform(-reach, reach), rng.uniform(-reach, reach));
+    return off.squaredNorm() <= reach * reach;
+  }
+};
+
 bool try_pack(std::vector<coupling::StoneInit>& st, const std::vector<std::size_t>& order,
-              const Vec3& centre, double R, double d_max, Rng& rng) {
+              const Vec3& centre, const Container& box, double d_max, Rng& rng) {
+  const double R = box.bound();
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
   const auto key = [&](int i, int j, int k) {
     return (static_cast<std::int64_t>(i) * 4096 + j) * 4096 + k;
@@ -84,12 +109,11 @@ bool try_pack(std::vector<coupling::StoneInit>& st, const std::vector<std::size_
   const auto cell = [&](double v) { return static_cast<int>(std::floor(v / d_max)) + 2048; };
   for (std::size_t idx : order) {
     auto& s = st[idx];
-    const double r = 0.5 * s.diameter, reach = R - r;
+    const double r = 0.5 * s.diameter;
     bool placed = false;
-    for (int attempt = 0; attempt < 3000 && !placed && reach > 0.0; ++attempt) {
-      const Vec3 off(rng.uniform(-reach, reach), rng.uniform(-reach, reach),
-                     rng.uniform(-reach, reach));
-      if (off.squaredNorm() > reach * reach) continue;
+    for (int attempt = 0; attempt < 3000 && !placed; ++attempt) {
+      Vec3 off;
+      if (!box.sample(r, rng, off)) continue;
       const Vec3 local = off + Vec3::Constant(R);
       const int ci = cell(local.x()), cj = cell(local.y()), ck = cell(local.z());
       bool clear = true;
@@ -130,7 +154,7 @@ void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
       std::max(std::cbrt(3.0 * volume / (4.0 * kPi * s.release.solid_fraction)), 0.5 * d_max);
   Rng rng(s.seed, "release.bag");
   int tries = 0;
-  while (!try_pack(st, order, s.release.position, R, d_max, rng)) {
+  while (!try_pack(st, order, s.release.position, Container{false, R, Vec3::Zero()}, d_max, rng)) {
     if (++tries > 60)
       throw InputError("/release/solid_fraction", fmt::format("{:g}", s.release.solid_fraction),
                        "a looser packing: the stones could not be placed without overlap");
@@ -143,9 +167,68 @@ void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
   }
 }
 
+// Grab: the gradation's class counts are proportions; they are scaled so that the solid volume
+// equals capacity (1 - porosity), each class rounded to whole stones (the total is then within
+// one stone per class of the request). Stones are packed loose (solid fraction 0.35, what random
+// sequential addition reaches) in a cube around the bucket centre, and leave as the jaws open:
+// bottom first, linearly in height over the opening time.
+std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
+  const ReleaseSpec& rel = s.release;
+  double per_unit = 0.0, units = 0.0;  // solid volume of one "set" of the class counts
+  for (const auto& c : s.stones.classes) {
+    per_unit += c.count * sphere_volume(c.diameter);
+    units += c.count;
+  }
+  const double solid = rel.capacity * (1.0 - rel.porosity);
+  Scene scaled = s;
+  for (auto& c : scaled.stones.classes) {
+    c.count = static_cast<int>(std::lround(c.count * solid / per_unit));
+  }
+  std::vector<coupling::StoneInit> st = stones_by_class(scaled);
+  if (st.empty()) {
+    throw InputError("/release/capacity", fmt::format("{:g} m^3", rel.capacity),
+                     "a bucket that holds at least one stone of the gradation");
+  }
+  double volume = 0.0, d_max = 0.0;
+  for (const auto& x : st) {
+    volume += sphere_volume(x.diameter);
+    d_max = std::max(d_max, x.diameter);
+  }
+  std::vector<std::size_t> order(st.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return st[a].diameter > st[b].diameter; });
+  double half = std::max(0.5 * std::cbrt(volume / 0.35), 0.5 * d_max);
+  Rng rng(s.seed, "release.grab");
+  for (int tries = 0;
+       !try_pack(st, order, rel.position, Container{true, 0.0, Vec3::Constant(half)}, d_max, rng);
+       ++tries) {
+    if (tries > 60)
+      throw InputError("/release/capacity", fmt::format("{:g}", rel.capacity),
+                       "a bucket the stones fit in");
+    half *= 1.03;
+  }
+  if (rel.position.z() - half <= 0.0) {
+    throw InputError(
+        "/release/position", fmt::format("z = {:g} m", rel.position.z()),
+        fmt::format("a grab at least {:.3g} m above the bed (half its load's height)", half));
+  }
+  double z_lo = 1e300, z_hi = -1e300;
+  for (const auto& x : st) {
+    z_lo = std::min(z_lo, x.position.z());
+    z_hi = std::max(z_hi, x.position.z());
+  }
+  for (auto& x : st) {
+    const double f = z_hi > z_lo ? (x.position.z() - z_lo) / (z_hi - z_lo) : 0.0;
+    x.release_time = rel.start_time + f * rel.opening_time;
+  }
+  return st;
+}
+
 }  // namespace
 
 std::vector<coupling::StoneInit> make_stones(const Scene& s) {
+  if (s.release.preset == Preset::grab) return grab_stones(s);
   if (s.release.preset == Preset::explicit_list) return s.release.stones;
   std::vector<coupling::StoneInit> st = stones_by_class(s);
   if (s.release.preset == Preset::point) {

@@ -52,16 +52,17 @@ void read_release(const ObjectReader& top, Scene& s) {
   if (!top.given("release")) top.missing("release");
   const ObjectReader r(top.at("release"), top.ptr("release"),
                        {"preset", "position", "velocity", "start_time", "interval", "order",
-                        "solid_fraction", "stones"});
+                        "solid_fraction", "capacity", "porosity", "opening_time", "stones"});
   ReleaseSpec& rel = s.release;
   const std::string preset = r.text("preset", "point");
-  if (preset == "grab" || preset == "barge" || preset == "side_dump") {
+  if (preset == "barge" || preset == "side_dump") {
     throw InputError(r.ptr("preset"), "\"" + preset + "\"",
-                     "\"point\", \"bag\" or \"explicit\" in this version (the vessel presets grab, "
-                     "barge and side_dump come with the presets work)");
+                     "\"point\", \"bag\", \"grab\" or \"explicit\" in this version (the vessel "
+                     "presets barge and side_dump come with the presets work)");
   }
-  r.choice("preset", "point", {"point", "bag", "explicit"});
-  rel.preset = preset == "bag"        ? Preset::bag
+  r.choice("preset", "point", {"point", "bag", "grab", "explicit"});
+  rel.preset = preset == "grab"       ? Preset::grab
+               : preset == "bag"      ? Preset::bag
                : preset == "explicit" ? Preset::explicit_list
                                       : Preset::point;
   const bool listed = rel.preset == Preset::explicit_list;
@@ -97,6 +98,19 @@ void read_release(const ObjectReader& top, Scene& s) {
               : order == "fine_first" ? ReleaseOrder::fine_first
                                       : ReleaseOrder::random;
   rel.solid_fraction = r.number("solid_fraction", 0.35, Range{0.0, 0.4, true, false, ""});
+  const bool grab = rel.preset == Preset::grab;
+  for (const char* k : {"capacity", "porosity", "opening_time"}) {
+    if (!grab && r.given(k))
+      throw InputError(r.ptr(k), render(r.at(k)), "only with \"preset\": \"grab\"");
+  }
+  if (grab) {
+    rel.capacity = r.number("capacity", Range::positive("m^3"));
+    rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
+    rel.opening_time = r.number("opening_time", 1.0, Range{0.0, 600.0, true, false, "s"});
+    for (const char* k : {"interval", "order", "solid_fraction"}) {
+      if (r.given(k)) throw InputError(r.ptr(k), render(r.at(k)), "not with \"grab\"");
+    }
+  }
   if (rel.preset == Preset::bag && r.given("interval")) {
     throw InputError(r.ptr("interval"), render(r.at("interval")),
                      "not with \"bag\" (all stones leave at once)");

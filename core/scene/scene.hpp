@@ -28,7 +28,7 @@ struct StonesSpec {
   std::vector<GradationClass> classes;  ///< empty for an explicit release
 };
 
-enum class Preset { point, bag, explicit_list };
+enum class Preset { point, bag, explicit_list, grab };
 enum class ReleaseOrder { random, coarse_first, fine_first };
 
 struct ReleaseSpec {
@@ -41,6 +41,10 @@ struct ReleaseSpec {
   ReleaseOrder order = ReleaseOrder::random;
   // bag: a packed cluster, all at once
   double solid_fraction = 0.35;  ///< of the random loose packing in the bag
+  // grab: a clamshell bucket
+  double capacity = 0.0;      ///< bulk volume of the load [m^3]
+  double porosity = 0.4;      ///< bulk porosity of the rock in the bucket
+  double opening_time = 1.0;  ///< [s] for the jaws to open: bottom stones leave first
   // explicit: each stone given
   std::vector<coupling::StoneInit> stones;
 };

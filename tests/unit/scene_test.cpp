@@ -127,3 +127,55 @@ TEST(Presets, PointReleasesInOrderAtInterval) {
 
 }  // namespace
 }  // namespace riprap::scene
+
+namespace riprap::scene {
+namespace {
+
+const char* kGrab = R"({"water": {"depth": 10.0}, "seed": 2,
+  "stones": {"gradation": {"table": [{"diameter": 0.2, "count": 3}, {"diameter": 0.35, "count": 1}]}},
+  "release": {"preset": "grab", "position": [0, 0, 12.5], "capacity": 1.5, "porosity": 0.4,
+              "opening_time": 2.0}})";
+
+TEST(Presets, GrabFillsItsCapacityWithoutOverlapBottomFirst) {
+  const Scene s = load_scene_text(kGrab);
+  const auto st = make_stones(s);
+  double v = 0.0, t_max = 0.0, t_min = 1e9;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    v += sphere_volume(st[i].diameter);
+    t_min = std::min(t_min, st[i].release_time);
+    t_max = std::max(t_max, st[i].release_time);
+    for (std::size_t j = i + 1; j < st.size(); ++j) {
+      const double gap =
+          (st[i].position - st[j].position).norm() - 0.5 * (st[i].diameter + st[j].diameter);
+      ASSERT_GT(gap, 0.0) << i << " " << j;
+      // Bottom layers leave first: release time grows with height.
+      if (st[i].position.z() < st[j].position.z()) {
+        EXPECT_LE(st[i].release_time, st[j].release_time);
+      }
+    }
+  }
+  // Solid volume = capacity x (1 - porosity), within one (the largest) stone.
+  EXPECT_LE(std::abs(v - 1.5 * 0.6), sphere_volume(0.35));
+  // The jaws open over 2 s: the first stone leaves at 0, the last at 2 s.
+  EXPECT_EQ(t_min, 0.0);
+  EXPECT_NEAR(t_max, 2.0, 1e-12);
+}
+
+TEST(Presets, GrabAboveWaterEntersAtFreeFallSpeed) {
+  // Released at rest h above the surface, a stone enters at sqrt(2 g h) (air drag neglected).
+  const Scene s = load_scene_text(kGrab);
+  const auto stones = make_stones(s);
+  coupling::OneWaySimulation sim(make_one_way_model(s), stones, make_run_controls(s));
+  while (!sim.finished()) sim.advance_frame();
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    const auto& tr = sim.tracks()[i];
+    ASSERT_TRUE(tr.entered);
+    const double h = stones[i].position.z() - 10.0;
+    ASSERT_GT(h, 0.0);
+    EXPECT_NEAR(tr.entry_velocity.norm() / std::sqrt(2.0 * 9.81 * h), 1.0, 0.01) << "stone " << i;
+    EXPECT_NEAR(tr.entry_time - tr.release_time, std::sqrt(2.0 * h / 9.81), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace riprap::scene
