@@ -22,16 +22,19 @@
 //      Euler implicit ddt, upwind convection implicit plus the linear-upwind (or central)
 //      correction explicit (deferred correction, Khosla & Rubin 1974), implicit Laplacian,
 //      implicit drag K, explicit transpose-stress term, boundary rules folded into a_P and b.
-//   3. Momentum predictor: a_P u = H(u) - c grad p^n, red-black Gauss-Seidel sweeps to the
-//      momentum tolerance (OpenFOAM: smoothSolver symGaussSeidel).
+//   3. Momentum predictor: a_P u = H(u) - c grad p^n, Gauss-Seidel sweeps to the momentum
+//      tolerance (OpenFOAM: smoothSolver symGaussSeidel).
 //   4. PISO corrector (Issa 1986), twice: HbyA = H(u)/a_P, rAU = 1/a_P at every face;
 //      pressure equation div(eps c rAU grad p) = div(eps HbyA) + d(eps)/dt solved by MG-PCG
 //      (pressure_solver.hpp); face velocities u = HbyA - rAU c grad p. The last corrector
 //      solves to the absolute tolerance, the first to rel_tol as in OpenFOAM's pFinal.
 //   5. Guards: NaN or Inf in u or p, CFL above cfl_max, |div(eps u)| dt / eps above
 //      divergence_max: NumericalError naming the cell (i, j, k).
-// Linear solvers: momentum red-black Gauss-Seidel; pressure multigrid-preconditioned CG.
-// Not implemented: periodic boundaries, a second-order time scheme, retrying a rejected step.
+// Linear solvers: momentum Gauss-Seidel (lexicographic on one thread, red-black on several);
+// pressure multigrid-preconditioned CG (pressure_solver.hpp), coarse operators rebuilt once
+// per step (a_P, hence rAU, is the same in both correctors).
+// Not implemented: periodic boundaries, a second-order time scheme, retrying a rejected step,
+// near-wall damping of the Smagorinsky length.
 // References: Harlow & Welch (1965) Phys. Fluids 8:2182; Issa (1986) J. Comput. Phys. 62:40;
 // Zhou et al. (2010) J. Fluid Mech. 661:482; Smagorinsky (1963) Mon. Weather Rev. 91:99.
 #include <array>
