@@ -101,7 +101,9 @@ void OneWaySimulation::advance_point_particles(double t1) {
   // region (that terminates the program): the one of the lowest stone index is kept and rethrown.
   std::exception_ptr error;
   std::ptrdiff_t error_index = n;
-#pragma omp parallel for schedule(dynamic, 8)
+  // Threads pay off only for large groups: a frame of a few hundred stones is ~0.1 ms of work,
+  // less than waking a thread team on a loaded machine.
+#pragma omp parallel for schedule(dynamic, 8) if (n >= 2048)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
     try {

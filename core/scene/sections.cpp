@@ -137,8 +137,10 @@ void read_contact(const ObjectReader& top, Scene& s) {
   c.restitution = m.restitution;
   c.friction = m.friction;
   c.limit_force = limit_force;
-  if (rolling == "epsd") c.rolling = dem::RollingEpsd{m.rolling_friction, rolling_damping, false};
-  if (rolling == "cdt") c.rolling = dem::RollingCdt{m.rolling_friction, false};
+  // Rolling resistance also resists spin about the contact normal (LIGGGHTS `torsionTorque on`):
+  // without it a stone spinning about the bed normal never comes to rest.
+  if (rolling == "epsd") c.rolling = dem::RollingEpsd{m.rolling_friction, rolling_damping, true};
+  if (rolling == "cdt") c.rolling = dem::RollingCdt{m.rolling_friction, true};
   d.stone_stone = d.stone_bed = d.stone_wall = c;
   d.bed = dem::BedPlane{};  // flat bed at z = 0; the domain's sides are open (stones exit)
 }
