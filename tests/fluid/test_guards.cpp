@@ -132,3 +132,47 @@ TEST(FluidKernels, FastInteriorKernelMatchesReferenceKernel) {
 
 }  // namespace
 }  // namespace riprap::fluid
+
+#include <omp.h>
+
+namespace riprap::fluid {
+namespace {
+
+TEST(FluidKernels, TwoThreadsMatchOneThread) {
+  // Above kParallelMinNodes the loops run under OpenMP and Gauss-Seidel switches to red-black
+  // ordering: the flow must agree with the serial run to the solver tolerances.
+  std::array<std::vector<double>, 2> w;
+  const int saved = omp_get_max_threads();
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    FluidSpec s = test::box_spec(4.0, 3.0, 3.0, 0.1, 1e-3);  // 40 x 30 x 30 = 36,000 cells
+    s.boundary.face[0] = FaceBc{BcType::inlet};
+    s.boundary.face[1] = FaceBc{BcType::outlet};
+    s.current.mean_speed = 1.0;
+    s.pressure.tolerance = 1e-9;
+    s.pressure.rel_tol = 0.0;  // the first corrector's stopping point depends on the ordering
+    s.momentum_tolerance = 1e-10;
+    s.momentum_max_sweeps = 50;
+    FluidSolver fs(s);
+    ASSERT_GT(fs.grid().cell_count(), kParallelMinNodes);
+    fs.set_velocity([](const Vec3&) { return Vec3(1.0, 0.0, 0.0); });
+    const Grid& g = fs.grid();
+    for (int k = 0; k < g.n[2]; ++k)
+      for (int j = 10; j < 20; ++j)
+        for (int i = 15; i < 25; ++i)
+          fs.sources().body_force[g.cell_index(i, j, k)] = Vec3(0.0, 0.0, -0.8);
+    for (int n = 0; n < 3; ++n) fs.step(0.02);
+    w[std::size_t(t)] = fs.fields().u[2];
+  }
+  omp_set_num_threads(saved);
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t q = 0; q < w[0].size(); ++q) {
+    diff = std::max(diff, std::abs(w[0][q] - w[1][q]));
+    scale = std::max(scale, std::abs(w[0][q]));
+  }
+  EXPECT_GT(scale, 1e-3);
+  EXPECT_LT(diff, 1e-6 * scale);
+}
+
+}  // namespace
+}  // namespace riprap::fluid
