@@ -140,26 +140,48 @@ bool try_pack(std::vector<coupling::StoneInit>& st, const std::vector<std::size_
   return true;
 }
 
-void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
-  double volume = 0.0, d_max = 0.0;
-  for (const auto& x : st) {
-    volume += sphere_volume(x.diameter);
-    d_max = std::max(d_max, x.diameter);
-  }
+double max_diameter(const std::vector<coupling::StoneInit>& st) {
+  double d = 0.0;
+  for (const auto& x : st) d = std::max(d, x.diameter);
+  return d;
+}
+
+double solid_volume(const std::vector<coupling::StoneInit>& st) {
+  double v = 0.0;
+  for (const auto& x : st) v += sphere_volume(x.diameter);
+  return v;
+}
+
+// Packs the stones largest first into the container around `centre`; when random sequential
+// addition jams, the container grows by 3 % and the packing restarts (at most 60 times, then an
+// InputError at `pointer`). Returns the container used.
+Container pack_growing(std::vector<coupling::StoneInit>& st, const Vec3& centre, Container c,
+                       Rng& rng, const std::string& pointer, const std::string& value) {
+  const double d_max = max_diameter(st);
   std::vector<std::size_t> order(st.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return st[a].diameter > st[b].diameter; });
-  double R =
-      std::max(std::cbrt(3.0 * volume / (4.0 * kPi * s.release.solid_fraction)), 0.5 * d_max);
-  Rng rng(s.seed, "release.bag");
-  int tries = 0;
-  while (!try_pack(st, order, s.release.position, Container{false, R, Vec3::Zero()}, d_max, rng)) {
-    if (++tries > 60)
-      throw InputError("/release/solid_fraction", fmt::format("{:g}", s.release.solid_fraction),
+  for (int tries = 0; !try_pack(st, order, centre, c, d_max, rng); ++tries) {
+    if (tries >= 60) {
+      throw InputError(pointer, value,
                        "a looser packing: the stones could not be placed without overlap");
-    R *= 1.03;  // jammed: loosen the bag a little and repack
+    }
+    c.R *= 1.03;
+    c.h *= 1.03;
   }
+  return c;
+}
+
+void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
+  const double R0 =
+      std::max(std::cbrt(3.0 * solid_volume(st) / (4.0 * kPi * s.release.solid_fraction)),
+               0.5 * max_diameter(st));
+  Rng rng(s.seed, "release.bag");
+  const double R =
+      pack_growing(st, s.release.position, Container{false, R0, Vec3::Zero()}, rng,
+                   "/release/solid_fraction", fmt::format("{:g}", s.release.solid_fraction))
+          .R;
   if (s.release.position.z() - R <= 0.0) {
     throw InputError(
         "/release/position", fmt::format("z = {:g} m", s.release.position.z()),
@@ -174,11 +196,8 @@ void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
 // bottom first, linearly in height over the opening time.
 std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
   const ReleaseSpec& rel = s.release;
-  double per_unit = 0.0, units = 0.0;  // solid volume of one "set" of the class counts
-  for (const auto& c : s.stones.classes) {
-    per_unit += c.count * sphere_volume(c.diameter);
-    units += c.count;
-  }
+  double per_unit = 0.0;  // solid volume of one "set" of the class counts
+  for (const auto& c : s.stones.classes) per_unit += c.count * sphere_volume(c.diameter);
   const double solid = rel.capacity * (1.0 - rel.porosity);
   Scene scaled = s;
   for (auto& c : scaled.stones.classes) {
@@ -189,25 +208,11 @@ std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
     throw InputError("/release/capacity", fmt::format("{:g} m^3", rel.capacity),
                      "a bucket that holds at least one stone of the gradation");
   }
-  double volume = 0.0, d_max = 0.0;
-  for (const auto& x : st) {
-    volume += sphere_volume(x.diameter);
-    d_max = std::max(d_max, x.diameter);
-  }
-  std::vector<std::size_t> order(st.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return st[a].diameter > st[b].diameter; });
-  double half = std::max(0.5 * std::cbrt(volume / 0.35), 0.5 * d_max);
+  const double h0 = std::max(0.5 * std::cbrt(solid_volume(st) / 0.35), 0.5 * max_diameter(st));
   Rng rng(s.seed, "release.grab");
-  for (int tries = 0;
-       !try_pack(st, order, rel.position, Container{true, 0.0, Vec3::Constant(half)}, d_max, rng);
-       ++tries) {
-    if (tries > 60)
-      throw InputError("/release/capacity", fmt::format("{:g}", rel.capacity),
-                       "a bucket the stones fit in");
-    half *= 1.03;
-  }
+  const double half = pack_growing(st, rel.position, Container{true, 0.0, Vec3::Constant(h0)}, rng,
+                                   "/release/capacity", fmt::format("{:g} m^3", rel.capacity))
+                          .h.x();
   if (rel.position.z() - half <= 0.0) {
     throw InputError(
         "/release/position", fmt::format("z = {:g} m", rel.position.z()),
