@@ -6,6 +6,7 @@
 //           the requested solid fraction (random sequential addition, largest first; RSA jams
 //           near 0.38 in a sphere, hence solid_fraction <= 0.4).
 //  grab     a clamshell bucket of given capacity: see grab_stones().
+//  side_dump stones pushed over a moving vessel's deck edge: see side_dump_stones().
 //  explicit each stone as listed.
 // Stone ids run 0..N-1 in gradation-class order, whatever the release order.
 #include <algorithm>
@@ -230,10 +231,67 @@ std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
   return st;
 }
 
+// Side dump: the load is pushed over a deck edge of length L that runs along the vessel's
+// heading, centred on `position` at t = start_time and moving with the vessel. Stones leave in
+// rows: a row puts one stone in each of M = floor(L / (1.2 d_max)) slots along the edge (seeded
+// order), rows follow each other evenly over the duration. Each stone starts just outside the edge
+// with the push speed across it plus the vessel's speed along the heading. A row must clear the
+// edge (1.5 d_max at the push speed) before the next one follows, so no stones start overlapping;
+// a duration too short for that is refused with the shortest one that works.
+std::vector<coupling::StoneInit> side_dump_stones(const Scene& s) {
+  const ReleaseSpec& rel = s.release;
+  std::vector<coupling::StoneInit> st = stones_by_class(s);
+  const double d_max = max_diameter(st);
+  const double a = rel.heading_deg * kPi / 180.0;
+  const Vec3 along(std::cos(a), std::sin(a), 0.0);
+  const Vec3 out =
+      rel.starboard ? Vec3(std::sin(a), -std::cos(a), 0.0) : Vec3(-std::sin(a), std::cos(a), 0.0);
+  const std::size_t slots =
+      std::max<std::size_t>(1, static_cast<std::size_t>(rel.edge_length / (1.2 * d_max)));
+  const std::size_t rows = (st.size() + slots - 1) / slots;
+  const double gap = rows > 1 ? rel.duration / static_cast<double>(rows - 1) : 0.0;
+  const double clear = 1.5 * d_max / rel.push_speed;
+  if (rows > 1 && gap < clear) {
+    throw InputError("/release/duration", fmt::format("{:g} s", rel.duration),
+                     fmt::format("at least {:.3g} s to push {} stones over a {:g} m edge in rows "
+                                 "that clear it ({} rows of {})",
+                                 clear * static_cast<double>(rows - 1), st.size(), rel.edge_length,
+                                 rows, slots));
+  }
+  std::vector<std::size_t> order(st.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  Rng rng(s.seed, "release.side_dump");
+  for (std::size_t i = order.size(); i > 1; --i) {
+    const auto j =
+        std::min(static_cast<std::size_t>(rng.uniform() * static_cast<double>(i)), i - 1);
+    std::swap(order[i - 1], order[j]);
+  }
+  const double pitch = rel.edge_length / static_cast<double>(slots);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    coupling::StoneInit& x = st[order[k]];
+    const double t = static_cast<double>(k / slots) * gap;
+    const double along_edge =
+        -0.5 * rel.edge_length + (static_cast<double>(k % slots) + 0.5) * pitch;
+    x.release_time = rel.start_time + t;
+    x.position =
+        rel.position + (rel.vessel_speed * t + along_edge) * along + (0.5 * x.diameter) * out;
+    x.velocity = rel.push_speed * out + rel.vessel_speed * along;
+    if (!s.domain.contains(x.position)) {
+      throw InputError("/release/position",
+                       fmt::format("[{:g}, {:g}]", rel.position.x(), rel.position.y()),
+                       fmt::format("a vessel track inside the domain: stone {} would start at "
+                                   "({:.2f}, {:.2f}) at t = {:.1f} s",
+                                   x.id, x.position.x(), x.position.y(), x.release_time));
+    }
+  }
+  return st;
+}
+
 }  // namespace
 
 std::vector<coupling::StoneInit> make_stones(const Scene& s) {
   if (s.release.preset == Preset::grab) return grab_stones(s);
+  if (s.release.preset == Preset::side_dump) return side_dump_stones(s);
   if (s.release.preset == Preset::explicit_list) return s.release.stones;
   std::vector<coupling::StoneInit> st = stones_by_class(s);
   if (s.release.preset == Preset::point) {

@@ -48,47 +48,99 @@ void assign_explicit_classes(std::vector<coupling::StoneInit>& stones) {
 
 }  // namespace
 
+namespace {
+
+// Which preset reads which key; any other use is an error naming the key.
+struct KeyUse {
+  const char* key;
+  std::vector<Preset> presets;
+};
+const std::vector<KeyUse>& key_uses() {
+  using P = Preset;
+  static const std::vector<KeyUse> uses = {
+      {"position", {P::point, P::bag, P::grab, P::side_dump}},
+      {"velocity", {P::point, P::bag, P::grab}},
+      {"start_time", {P::point, P::bag, P::grab, P::side_dump}},
+      {"interval", {P::point}},
+      {"order", {P::point}},
+      {"solid_fraction", {P::bag}},
+      {"capacity", {P::grab}},
+      {"porosity", {P::grab}},
+      {"opening_time", {P::grab}},
+      {"heading_deg", {P::side_dump}},
+      {"side", {P::side_dump}},
+      {"edge_length", {P::side_dump}},
+      {"push_speed", {P::side_dump}},
+      {"vessel_speed", {P::side_dump}},
+      {"duration", {P::side_dump}},
+      {"stones", {P::explicit_list}}};
+  return uses;
+}
+
+const char* preset_name(Preset p) {
+  switch (p) {
+    case Preset::point:
+      return "point";
+    case Preset::bag:
+      return "bag";
+    case Preset::grab:
+      return "grab";
+    case Preset::side_dump:
+      return "side_dump";
+    case Preset::explicit_list:
+      return "explicit";
+  }
+  return "?";
+}
+
+void check_key_uses(const ObjectReader& r, Preset preset) {
+  for (const KeyUse& u : key_uses()) {
+    if (!r.given(u.key)) continue;
+    if (std::find(u.presets.begin(), u.presets.end(), preset) != u.presets.end()) continue;
+    std::string with;
+    for (Preset p : u.presets)
+      with += (with.empty() ? "\"" : ", \"") + std::string(preset_name(p)) + "\"";
+    throw InputError(r.ptr(u.key), render(r.at(u.key)),
+                     std::string("not with \"") + preset_name(preset) + "\"; only with " + with);
+  }
+}
+
+void read_explicit(const ObjectReader& r, Scene& s) {
+  if (!r.given("stones")) r.missing("stones");
+  const Json& list = r.at("stones");
+  if (!list.is_array() || list.empty()) {
+    throw InputError(r.ptr("stones"), render(list), "a non-empty array of stones");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    s.release.stones.push_back(read_explicit_stone(
+        list[i], r.ptr("stones") + "/" + std::to_string(i), s, static_cast<std::int64_t>(i)));
+  }
+  assign_explicit_classes(s.release.stones);
+}
+
+}  // namespace
+
 void read_release(const ObjectReader& top, Scene& s) {
   if (!top.given("release")) top.missing("release");
-  const ObjectReader r(top.at("release"), top.ptr("release"),
-                       {"preset", "position", "velocity", "start_time", "interval", "order",
-                        "solid_fraction", "capacity", "porosity", "opening_time", "stones"});
+  std::vector<std::string> keys = {"preset"};
+  for (const KeyUse& u : key_uses()) keys.emplace_back(u.key);
+  const ObjectReader r(top.at("release"), top.ptr("release"), keys);
   ReleaseSpec& rel = s.release;
   const std::string preset = r.text("preset", "point");
-  if (preset == "barge" || preset == "side_dump") {
-    throw InputError(r.ptr("preset"), "\"" + preset + "\"",
-                     "\"point\", \"bag\", \"grab\" or \"explicit\" in this version (the vessel "
-                     "presets barge and side_dump come with the presets work)");
+  if (preset == "barge") {
+    throw InputError(
+        r.ptr("preset"), "\"barge\"",
+        "\"point\", \"bag\", \"grab\", \"side_dump\" or \"explicit\" in this version (the "
+        "split-hopper barge comes with the presets work)");
   }
-  r.choice("preset", "point", {"point", "bag", "grab", "explicit"});
-  rel.preset = preset == "grab"       ? Preset::grab
-               : preset == "bag"      ? Preset::bag
-               : preset == "explicit" ? Preset::explicit_list
-                                      : Preset::point;
-  const bool listed = rel.preset == Preset::explicit_list;
-  for (const char* k :
-       {"position", "velocity", "start_time", "interval", "order", "solid_fraction"}) {
-    if (listed && r.given(k)) {
-      throw InputError(r.ptr(k), render(r.at(k)),
-                       "not with \"explicit\": each stone gives its own");
-    }
-  }
-  if (!listed && r.given("stones")) {
-    throw InputError(r.ptr("stones"), "a stone list", "only with \"preset\": \"explicit\"");
-  }
-  if (listed) {
-    if (!r.given("stones")) r.missing("stones");
-    const Json& list = r.at("stones");
-    if (!list.is_array() || list.empty()) {
-      throw InputError(r.ptr("stones"), render(list), "a non-empty array of stones");
-    }
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      rel.stones.push_back(read_explicit_stone(list[i], r.ptr("stones") + "/" + std::to_string(i),
-                                               s, static_cast<std::int64_t>(i)));
-    }
-    assign_explicit_classes(rel.stones);
-    return;
-  }
+  r.choice("preset", "point", {"point", "bag", "grab", "side_dump", "explicit"});
+  rel.preset = preset == "grab"        ? Preset::grab
+               : preset == "bag"       ? Preset::bag
+               : preset == "side_dump" ? Preset::side_dump
+               : preset == "explicit"  ? Preset::explicit_list
+                                       : Preset::point;
+  check_key_uses(r, rel.preset);
+  if (rel.preset == Preset::explicit_list) return read_explicit(r, s);
   rel.position = r.vec3("position");
   rel.velocity = r.vec3("velocity", Vec3::Zero());
   rel.start_time = r.number("start_time", 0.0, Range::non_negative("s"));
@@ -98,23 +150,17 @@ void read_release(const ObjectReader& top, Scene& s) {
               : order == "fine_first" ? ReleaseOrder::fine_first
                                       : ReleaseOrder::random;
   rel.solid_fraction = r.number("solid_fraction", 0.35, Range{0.0, 0.4, true, false, ""});
-  const bool grab = rel.preset == Preset::grab;
-  for (const char* k : {"capacity", "porosity", "opening_time"}) {
-    if (!grab && r.given(k))
-      throw InputError(r.ptr(k), render(r.at(k)), "only with \"preset\": \"grab\"");
-  }
-  if (grab) {
+  if (rel.preset == Preset::grab) {
     rel.capacity = r.number("capacity", Range::positive("m^3"));
     rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
     rel.opening_time = r.number("opening_time", 1.0, Range{0.0, 600.0, true, false, "s"});
-    for (const char* k : {"interval", "order", "solid_fraction"}) {
-      if (r.given(k)) throw InputError(r.ptr(k), render(r.at(k)), "not with \"grab\"");
-    }
   }
-  if (rel.preset == Preset::bag && r.given("interval")) {
-    throw InputError(r.ptr("interval"), render(r.at("interval")),
-                     "not with \"bag\" (all stones leave at once)");
-  }
+  rel.heading_deg = r.number("heading_deg", 0.0, Range::closed(-360.0, 360.0, "deg"));
+  rel.starboard = r.choice("side", "starboard", {"starboard", "port"}) == "starboard";
+  rel.edge_length = r.number("edge_length", 10.0, Range{0.0, 500.0, true, false, "m"});
+  rel.push_speed = r.number("push_speed", 0.5, Range{0.0, 20.0, true, false, "m/s"});
+  rel.vessel_speed = r.number("vessel_speed", 0.0, Range::closed(0.0, 20.0, "m/s"));
+  rel.duration = r.number("duration", 30.0, Range{0.0, 3600.0, true, false, "s"});
   if (s.stones.classes.empty()) {
     throw InputError(top.ptr("stones") + "/gradation", "missing",
                      "a gradation table: the \"" + preset + "\" preset needs stone sizes");

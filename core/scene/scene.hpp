@@ -28,7 +28,7 @@ struct StonesSpec {
   std::vector<GradationClass> classes;  ///< empty for an explicit release
 };
 
-enum class Preset { point, bag, explicit_list, grab };
+enum class Preset { point, bag, explicit_list, grab, side_dump };
 enum class ReleaseOrder { random, coarse_first, fine_first };
 
 struct ReleaseSpec {
@@ -45,6 +45,13 @@ struct ReleaseSpec {
   double capacity = 0.0;      ///< bulk volume of the load [m^3]
   double porosity = 0.4;      ///< bulk porosity of the rock in the bucket
   double opening_time = 1.0;  ///< [s] for the jaws to open: bottom stones leave first
+  // side_dump: pushed over the deck edge of a (moving) vessel
+  double heading_deg = 0.0;   ///< vessel heading, 0 = +x; the edge runs along it
+  bool starboard = true;      ///< pushed over the starboard (right-hand) side, else port
+  double edge_length = 10.0;  ///< [m]
+  double push_speed = 0.5;    ///< [m/s] across the edge
+  double vessel_speed = 0.0;  ///< [m/s] along the heading
+  double duration = 30.0;     ///< [s] to push the whole load over
   // explicit: each stone given
   std::vector<coupling::StoneInit> stones;
 };

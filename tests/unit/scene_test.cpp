@@ -179,3 +179,39 @@ TEST(Presets, GrabAboveWaterEntersAtFreeFallSpeed) {
 
 }  // namespace
 }  // namespace riprap::scene
+
+namespace riprap::scene {
+namespace {
+
+TEST(Presets, SideDumpPushesRowsOverAMovingEdge) {
+  // 23 stones over a 3 m edge at 0.4 m/s push speed from a vessel heading 90 deg at 1.5 m/s.
+  const Scene s = load_scene_text(R"({"water": {"depth": 10.0}, "seed": 5,
+    "stones": {"gradation": {"table": [{"diameter": 0.3, "count": 15}, {"mass": 16, "count": 8}]}},
+    "release": {"preset": "side_dump", "position": [0, 0, 11.0], "heading_deg": 90,
+                "edge_length": 3.0, "push_speed": 0.4, "vessel_speed": 1.5, "duration": 20}})");
+  const auto st = make_stones(s);
+  ASSERT_EQ(st.size(), 23u);  // the table's counts exactly
+  double mass = 0.0;
+  for (const auto& x : st) mass += x.density * sphere_volume(x.diameter);
+  EXPECT_NEAR(mass, 15 * 2650.0 * sphere_volume(0.3) + 8 * 16.0, 1e-9);
+  const Vec3 along(0, 1, 0), out(1, 0, 0);  // heading +y; starboard = +x
+  double t_max = 0.0;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const auto& x = st[i];
+    EXPECT_GE(x.release_time, 0.0);
+    t_max = std::max(t_max, x.release_time);
+    EXPECT_NEAR((x.velocity - (0.4 * out + 1.5 * along)).norm(), 0.0, 1e-12);
+    // On the edge, which moved with the vessel: along-edge offset within +-L/2.
+    const Vec3 rel = x.position - Vec3(0, 0, 11.0) - 1.5 * x.release_time * along;
+    EXPECT_LE(std::abs(rel.dot(along)), 1.5 + 1e-12);
+    EXPECT_NEAR(rel.dot(out), 0.5 * x.diameter, 1e-12);
+    for (std::size_t j = i + 1; j < st.size(); ++j) {
+      if (st[j].release_time != x.release_time) continue;  // same row: side by side
+      EXPECT_GE((st[j].position - x.position).norm(), 0.5 * (x.diameter + st[j].diameter));
+    }
+  }
+  EXPECT_NEAR(t_max, 20.0, 1e-9);  // the last row leaves at the end of the duration
+}
+
+}  // namespace
+}  // namespace riprap::scene
