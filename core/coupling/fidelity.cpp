@@ -8,9 +8,10 @@
 namespace riprap::coupling {
 
 void release_group(const std::vector<StoneInit>& stones, const std::vector<double>& w_s,
-                   std::size_t& n, double& mean_radius) {
+                   std::size_t& n, double& mean_radius, double& solid_fraction) {
   n = 0;
   mean_radius = 0.0;
+  solid_fraction = 0.0;
   std::vector<std::size_t> order(stones.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -31,9 +32,21 @@ void release_group(const std::vector<StoneInit>& stones, const std::vector<doubl
     const std::size_t count = hi - lo + 1;
     if (count > n) {
       n = count;
-      double sum = 0.0;
-      for (std::size_t k = lo; k <= hi; ++k) sum += 0.5 * stones[order[k]].diameter;
+      double sum = 0.0, volume = 0.0;
+      Vec3 centre = Vec3::Zero();
+      for (std::size_t k = lo; k <= hi; ++k) {
+        sum += 0.5 * stones[order[k]].diameter;
+        volume += sphere_volume(stones[order[k]].diameter);
+        centre += stones[order[k]].position;
+      }
       mean_radius = sum / static_cast<double>(count);
+      centre /= static_cast<double>(count);
+      double extent = 0.0;  // radius of the sphere around the group's centroid that holds it
+      for (std::size_t k = lo; k <= hi; ++k) {
+        extent = std::max(
+            extent, (stones[order[k]].position - centre).norm() + 0.5 * stones[order[k]].diameter);
+      }
+      solid_fraction = volume / sphere_volume(2.0 * extent);
     }
   }
 }
@@ -49,9 +62,17 @@ FidelityChoice choose_fidelity(CouplingRequest request, const std::vector<StoneI
     return c;
   }
   double a = 0.0;
-  release_group(stones, terminal_speeds, c.group_size, a);
+  release_group(stones, terminal_speeds, c.group_size, a, c.group_solid_fraction);
   c.fallout_height = 9.0 * a * std::sqrt(static_cast<double>(c.group_size));
   const double share = c.fallout_height / depth;
+  if (c.group_size > 1 && c.group_solid_fraction < 0.01) {
+    c.reason = fmt::format(
+        "one_way: the {} stones released together are spread out (solid fraction {:.4f} of the "
+        "sphere around them, below 0.01), not a compact mass, so they settle individually and a "
+        "prescribed current is accurate",
+        c.group_size, c.group_solid_fraction);
+    return c;
+  }
   if (c.group_size <= 1 || share < 0.1) {
     c.reason = fmt::format(
         "one_way: at most {} stone(s) released together; their cloud would rain out within "

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/vec3.hpp"
 #include "coupling/simulation.hpp"
 
 namespace riprap::coupling {
@@ -22,13 +23,15 @@ struct FidelityChoice {
   std::string reason;                  ///< one sentence, for summary.json and the report
   std::size_t group_size = 0;          ///< N: most stones released within one settling-time window
   double fallout_height = 0.0;         ///< Z_f of that group [m]
+  double group_solid_fraction = 0.0;   ///< of that group, in the sphere around it
   bool cloud_effects_ignored = false;  ///< true: Z_f is a sizeable part of the depth
 };
 
 /// Largest number of stones released together (within the time a stone takes to sink its own
-/// diameter) and their mean radius.
+/// diameter), their mean radius, and their solid fraction in the sphere that holds them (Bush et
+/// al.'s clouds start as compact masses; a spread-out row is not a cloud).
 void release_group(const std::vector<StoneInit>& stones, const std::vector<double>& w_s,
-                   std::size_t& n, double& mean_radius);
+                   std::size_t& n, double& mean_radius, double& solid_fraction);
 
 FidelityChoice choose_fidelity(CouplingRequest request, const std::vector<StoneInit>& stones,
                                const std::vector<double>& terminal_speeds, double depth,

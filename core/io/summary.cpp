@@ -168,6 +168,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
                      {"reason", facts.fidelity.reason},
                      {"group_size", facts.fidelity.group_size},
                      {"fallout_height", facts.fidelity.fallout_height},
+                     {"group_solid_fraction", facts.fidelity.group_solid_fraction},
                      {"cloud_effects_ignored", facts.fidelity.cloud_effects_ignored}};
   if (sim.contacts()) {
     const auto& c = sim.contact_totals();

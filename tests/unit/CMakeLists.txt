@@ -1,3 +1,3 @@
 riprap_add_test(test_unit unit
-  SOURCES drag_laws_test.cpp current_test.cpp scene_test.cpp stats_rng_test.cpp
+  SOURCES drag_laws_test.cpp current_test.cpp scene_test.cpp stats_rng_test.cpp fidelity_test.cpp
   LIBS riprap_scene)
