@@ -125,7 +125,7 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
   s["drag"] = std::string(coupling::drag_name(sc.fluid.drag));
   s["drag_reference"] = std::string(coupling::drag_reference(sc.fluid.drag));
   s["added_mass"] = sc.fluid.added_mass;
-  const char* presets[] = {"point", "bag", "explicit", "grab", "side_dump"};
+  const char* presets[] = {"point", "bag", "explicit", "grab", "side_dump", "barge"};
   s["release"] = {{"preset", presets[static_cast<int>(sc.release.preset)]},
                   {"position", vec(sc.release.position)}};
   s["domain"] = {{"x", {sc.domain.x0, sc.domain.x1}}, {"y", {sc.domain.y0, sc.domain.y1}}};

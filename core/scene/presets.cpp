@@ -7,6 +7,7 @@
 //           near 0.38 in a sphere, hence solid_fraction <= 0.4).
 //  grab     a clamshell bucket of given capacity: see grab_stones().
 //  side_dump stones pushed over a moving vessel's deck edge: see side_dump_stones().
+//  barge    a split-hopper barge's load through its bottom doors: see barge_stones().
 //  explicit each stone as listed.
 // Stone ids run 0..N-1 in gradation-class order, whatever the release order.
 #include <algorithm>
@@ -195,20 +196,41 @@ void release_bag(const Scene& s, std::vector<coupling::StoneInit>& st) {
 // one stone per class of the request). Stones are packed loose (solid fraction 0.35, what random
 // sequential addition reaches) in a cube around the bucket centre, and leave as the jaws open:
 // bottom first, linearly in height over the opening time.
-std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
-  const ReleaseSpec& rel = s.release;
+// The gradation's class counts as proportions, scaled to a solid volume (each class rounded to
+// whole stones: the total is within half a stone per class of the request).
+std::vector<coupling::StoneInit> stones_for_volume(const Scene& s, double solid,
+                                                   const char* pointer, double bulk) {
   double per_unit = 0.0;  // solid volume of one "set" of the class counts
   for (const auto& c : s.stones.classes) per_unit += c.count * sphere_volume(c.diameter);
-  const double solid = rel.capacity * (1.0 - rel.porosity);
   Scene scaled = s;
   for (auto& c : scaled.stones.classes) {
     c.count = static_cast<int>(std::lround(c.count * solid / per_unit));
   }
   std::vector<coupling::StoneInit> st = stones_by_class(scaled);
   if (st.empty()) {
-    throw InputError("/release/capacity", fmt::format("{:g} m^3", rel.capacity),
-                     "a bucket that holds at least one stone of the gradation");
+    throw InputError(pointer, fmt::format("{:g} m^3", bulk),
+                     "a load of at least one stone of the gradation");
   }
+  return st;
+}
+
+// Release times by height: bottom layers first, linearly over the opening time.
+void release_bottom_first(std::vector<coupling::StoneInit>& st, double start, double opening) {
+  double z_lo = 1e300, z_hi = -1e300;
+  for (const auto& x : st) {
+    z_lo = std::min(z_lo, x.position.z());
+    z_hi = std::max(z_hi, x.position.z());
+  }
+  for (auto& x : st) {
+    const double f = z_hi > z_lo ? (x.position.z() - z_lo) / (z_hi - z_lo) : 0.0;
+    x.release_time = start + f * opening;
+  }
+}
+
+std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
+  const ReleaseSpec& rel = s.release;
+  std::vector<coupling::StoneInit> st =
+      stones_for_volume(s, rel.capacity * (1.0 - rel.porosity), "/release/capacity", rel.capacity);
   const double h0 = std::max(0.5 * std::cbrt(solid_volume(st) / 0.35), 0.5 * max_diameter(st));
   Rng rng(s.seed, "release.grab");
   const double half = pack_growing(st, rel.position, Container{true, 0.0, Vec3::Constant(h0)}, rng,
@@ -219,14 +241,45 @@ std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
         "/release/position", fmt::format("z = {:g} m", rel.position.z()),
         fmt::format("a grab at least {:.3g} m above the bed (half its load's height)", half));
   }
-  double z_lo = 1e300, z_hi = -1e300;
-  for (const auto& x : st) {
-    z_lo = std::min(z_lo, x.position.z());
-    z_hi = std::max(z_hi, x.position.z());
+  release_bottom_first(st, rel.start_time, rel.opening_time);
+  return st;
+}
+
+// Split-hopper barge: the load (bulk volume, porosity) fills the hold from its bottom doors at
+// z = depth - draft, packed loose (solid fraction 0.35) over the hold's plan area, so the packed
+// heap may stand higher than the hold's walls (reported as a warning-free geometric fact: RSA
+// cannot reach the 0.6 of dumped rock). The doors open over opening_time and the stones fall out
+// bottom layers first; the barge sails at vessel_speed along heading_deg meanwhile, so a stone
+// leaves from where the hold is at its release time, with the vessel's velocity.
+std::vector<coupling::StoneInit> barge_stones(const Scene& s) {
+  const ReleaseSpec& rel = s.release;
+  std::vector<coupling::StoneInit> st = stones_for_volume(s, rel.load_volume * (1.0 - rel.porosity),
+                                                          "/release/load_volume", rel.load_volume);
+  const double d_max = max_diameter(st);
+  const double area = rel.hold_length * rel.hold_width;
+  const double h_pack = std::max(solid_volume(st) / 0.35 / area, d_max);
+  const Vec3 half(std::max(0.5 * rel.hold_length, 0.5 * d_max),
+                  std::max(0.5 * rel.hold_width, 0.5 * d_max), 0.5 * h_pack);
+  Rng rng(s.seed, "release.barge");
+  const Container box =
+      pack_growing(st, Vec3::Zero(), Container{true, 0.0, half}, rng, "/release/load_volume",
+                   fmt::format("{:g} m^3", rel.load_volume));
+  const double a = rel.heading_deg * kPi / 180.0;
+  const Vec3 along(std::cos(a), std::sin(a), 0.0), across(-std::sin(a), std::cos(a), 0.0);
+  for (auto& x : st) {  // local box -> world: rotate by the heading, doors at the bottom face
+    const Vec3 l = x.position;
+    x.position = rel.position + l.x() * along + l.y() * across + Vec3(0, 0, l.z() + box.h.z());
   }
+  release_bottom_first(st, rel.start_time, rel.opening_time);
   for (auto& x : st) {
-    const double f = z_hi > z_lo ? (x.position.z() - z_lo) / (z_hi - z_lo) : 0.0;
-    x.release_time = rel.start_time + f * rel.opening_time;
+    const double t = x.release_time - rel.start_time;
+    x.position += rel.vessel_speed * t * along;
+    x.velocity = rel.vessel_speed * along;
+    if (!s.domain.contains(x.position)) {
+      throw InputError("/release/position",
+                       fmt::format("[{:g}, {:g}]", rel.position.x(), rel.position.y()),
+                       "a hold and vessel track inside the domain");
+    }
   }
   return st;
 }
@@ -292,6 +345,7 @@ std::vector<coupling::StoneInit> side_dump_stones(const Scene& s) {
 std::vector<coupling::StoneInit> make_stones(const Scene& s) {
   if (s.release.preset == Preset::grab) return grab_stones(s);
   if (s.release.preset == Preset::side_dump) return side_dump_stones(s);
+  if (s.release.preset == Preset::barge) return barge_stones(s);
   if (s.release.preset == Preset::explicit_list) return s.release.stones;
   std::vector<coupling::StoneInit> st = stones_by_class(s);
   if (s.release.preset == Preset::point) {

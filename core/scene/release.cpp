@@ -58,20 +58,26 @@ struct KeyUse {
 const std::vector<KeyUse>& key_uses() {
   using P = Preset;
   static const std::vector<KeyUse> uses = {
-      {"position", {P::point, P::bag, P::grab, P::side_dump}},
+      {"position", {P::point, P::bag, P::grab, P::side_dump, P::barge}},
       {"velocity", {P::point, P::bag, P::grab}},
-      {"start_time", {P::point, P::bag, P::grab, P::side_dump}},
+      {"start_time", {P::point, P::bag, P::grab, P::side_dump, P::barge}},
       {"interval", {P::point}},
       {"order", {P::point}},
       {"solid_fraction", {P::bag}},
       {"capacity", {P::grab}},
-      {"porosity", {P::grab}},
-      {"opening_time", {P::grab}},
-      {"heading_deg", {P::side_dump}},
+      {"porosity", {P::grab, P::barge}},
+      {"opening_time", {P::grab, P::barge}},
+      {"hold_length", {P::barge}},
+      {"hold_width", {P::barge}},
+      {"hold_height", {P::barge}},
+      {"load_mass", {P::barge}},
+      {"load_volume", {P::barge}},
+      {"draft", {P::barge}},
+      {"heading_deg", {P::side_dump, P::barge}},
       {"side", {P::side_dump}},
       {"edge_length", {P::side_dump}},
       {"push_speed", {P::side_dump}},
-      {"vessel_speed", {P::side_dump}},
+      {"vessel_speed", {P::side_dump, P::barge}},
       {"duration", {P::side_dump}},
       {"stones", {P::explicit_list}}};
   return uses;
@@ -87,6 +93,8 @@ const char* preset_name(Preset p) {
       return "grab";
     case Preset::side_dump:
       return "side_dump";
+    case Preset::barge:
+      return "barge";
     case Preset::explicit_list:
       return "explicit";
   }
@@ -102,6 +110,52 @@ void check_key_uses(const ObjectReader& r, Preset preset) {
       with += (with.empty() ? "\"" : ", \"") + std::string(preset_name(p)) + "\"";
     throw InputError(r.ptr(u.key), render(r.at(u.key)),
                      std::string("not with \"") + preset_name(preset) + "\"; only with " + with);
+  }
+}
+
+// Barge: "position" is the hold's plan centre [x, y]; the doors are at z = depth - draft.
+void read_barge(const ObjectReader& r, Scene& s) {
+  ReleaseSpec& rel = s.release;
+  if (!r.given("position")) r.missing("position");
+  const Json& p = r.at("position");
+  if (!p.is_array() || p.size() != 2) {
+    throw InputError(r.ptr("position"), render(p), "[x, y]: the hold's plan centre [m]");
+  }
+  const double x = read_number(p[0], r.ptr("position") + "/0", Range::any("m"));
+  const double y = read_number(p[1], r.ptr("position") + "/1", Range::any("m"));
+  rel.hold_length = r.number("hold_length", rel.hold_length, Range{0.0, 200.0, true, false, "m"});
+  rel.hold_width = r.number("hold_width", rel.hold_width, Range{0.0, 50.0, true, false, "m"});
+  rel.hold_height = r.number("hold_height", rel.hold_height, Range{0.0, 20.0, true, false, "m"});
+  const double depth = s.water.present ? s.water.depth : 0.0;
+  rel.draft = r.number("draft", rel.draft, Range{0.0, 30.0, true, false, "m"});
+  if (s.water.present && rel.draft >= depth) {
+    throw InputError(r.ptr("draft"), fmt::format("{:g} m", rel.draft),
+                     fmt::format("a draft below the depth ({:g} m): the barge must float", depth));
+  }
+  rel.position = Vec3(x, y, depth - rel.draft);
+  const double porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
+  if (r.given("load_mass") == r.given("load_volume")) {
+    throw InputError(r.ptr("load_mass"), r.given("load_mass") ? "both given" : "missing",
+                     "exactly one of \"load_mass\" [kg] or \"load_volume\" (bulk) [m^3]");
+  }
+  if (r.given("load_volume")) {
+    rel.load_volume = r.number("load_volume", Range::positive("m^3"));
+  } else {
+    double rho = 0.0, n = 0.0;  // count-weighted rock density of the gradation
+    for (const auto& c : s.stones.classes) {
+      rho += c.count * c.density * sphere_volume(c.diameter);
+      n += c.count * sphere_volume(c.diameter);
+    }
+    if (n <= 0.0)
+      throw InputError("/stones/gradation", "missing", "a gradation table for the load");
+    rel.load_volume = r.number("load_mass", Range::positive("kg")) / (rho / n) / (1.0 - porosity);
+  }
+  const double hold = rel.hold_length * rel.hold_width * rel.hold_height;
+  if (rel.load_volume > hold) {
+    throw InputError(r.ptr(r.given("load_volume") ? "load_volume" : "load_mass"),
+                     fmt::format("{:.4g} m^3 of bulk rock", rel.load_volume),
+                     fmt::format("a load that fits the hold ({:g} x {:g} x {:g} m = {:.4g} m^3)",
+                                 rel.hold_length, rel.hold_width, rel.hold_height, hold));
   }
 }
 
@@ -127,21 +181,20 @@ void read_release(const ObjectReader& top, Scene& s) {
   const ObjectReader r(top.at("release"), top.ptr("release"), keys);
   ReleaseSpec& rel = s.release;
   const std::string preset = r.text("preset", "point");
-  if (preset == "barge") {
-    throw InputError(
-        r.ptr("preset"), "\"barge\"",
-        "\"point\", \"bag\", \"grab\", \"side_dump\" or \"explicit\" in this version (the "
-        "split-hopper barge comes with the presets work)");
-  }
-  r.choice("preset", "point", {"point", "bag", "grab", "side_dump", "explicit"});
+  r.choice("preset", "point", {"point", "bag", "grab", "side_dump", "barge", "explicit"});
   rel.preset = preset == "grab"        ? Preset::grab
+               : preset == "barge"     ? Preset::barge
                : preset == "bag"       ? Preset::bag
                : preset == "side_dump" ? Preset::side_dump
                : preset == "explicit"  ? Preset::explicit_list
                                        : Preset::point;
   check_key_uses(r, rel.preset);
   if (rel.preset == Preset::explicit_list) return read_explicit(r, s);
-  rel.position = r.vec3("position");
+  if (rel.preset == Preset::barge) {
+    read_barge(r, s);
+  } else {
+    rel.position = r.vec3("position");
+  }
   rel.velocity = r.vec3("velocity", Vec3::Zero());
   rel.start_time = r.number("start_time", 0.0, Range::non_negative("s"));
   rel.interval = r.number("interval", -1.0, Range::non_negative("s"));
@@ -150,6 +203,10 @@ void read_release(const ObjectReader& top, Scene& s) {
               : order == "fine_first" ? ReleaseOrder::fine_first
                                       : ReleaseOrder::random;
   rel.solid_fraction = r.number("solid_fraction", 0.35, Range{0.0, 0.4, true, false, ""});
+  if (rel.preset == Preset::grab || rel.preset == Preset::barge) {
+    rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
+    rel.opening_time = r.number("opening_time", 1.0, Range{0.0, 600.0, true, false, "s"});
+  }
   if (rel.preset == Preset::grab) {
     rel.capacity = r.number("capacity", Range::positive("m^3"));
     rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});

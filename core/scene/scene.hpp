@@ -28,7 +28,7 @@ struct StonesSpec {
   std::vector<GradationClass> classes;  ///< empty for an explicit release
 };
 
-enum class Preset { point, bag, explicit_list, grab, side_dump };
+enum class Preset { point, bag, explicit_list, grab, side_dump, barge };
 enum class ReleaseOrder { random, coarse_first, fine_first };
 
 struct ReleaseSpec {
@@ -52,6 +52,10 @@ struct ReleaseSpec {
   double push_speed = 0.5;    ///< [m/s] across the edge
   double vessel_speed = 0.0;  ///< [m/s] along the heading
   double duration = 30.0;     ///< [s] to push the whole load over
+  // barge: split-hopper, load packed in the hold, released through the bottom doors
+  double hold_length = 20.0, hold_width = 6.0, hold_height = 3.0;  ///< [m]
+  double load_volume = 0.0;  ///< bulk volume of the load [m^3] (or from load_mass)
+  double draft = 2.5;        ///< hold bottom (doors) at depth - draft [m]
   // explicit: each stone given
   std::vector<coupling::StoneInit> stones;
 };

@@ -215,3 +215,43 @@ TEST(Presets, SideDumpPushesRowsOverAMovingEdge) {
 
 }  // namespace
 }  // namespace riprap::scene
+
+namespace riprap::scene {
+namespace {
+
+TEST(Presets, BargeReleasesItsLoadThroughTheDoorsOverTheOpeningTime) {
+  // 60 t of 100 kg stones (bulk at porosity 0.4) in a 12 x 5 x 3 m hold, doors 2 m under the
+  // surface, opening over 8 s while the barge sails at 1 m/s toward +y.
+  const Scene s = load_scene_text(R"({"water": {"depth": 12.0}, "seed": 9,
+    "stones": {"gradation": {"table": [{"mass": 100, "count": 1}]}},
+    "release": {"preset": "barge", "position": [0, 0], "hold_length": 12, "hold_width": 5,
+                "hold_height": 3, "load_mass": 60000, "draft": 2.0, "opening_time": 8,
+                "heading_deg": 90, "vessel_speed": 1.0}})");
+  const auto st = make_stones(s);
+  double mass = 0.0, t_min = 1e9, t_max = 0.0;
+  for (const auto& x : st) {
+    mass += x.density * sphere_volume(x.diameter);
+    t_min = std::min(t_min, x.release_time);
+    t_max = std::max(t_max, x.release_time);
+    EXPECT_GE(x.position.z() - 0.5 * x.diameter, 10.0 - 1e-9);  // above the doors
+    EXPECT_NEAR((x.velocity - Vec3(0, 1, 0)).norm(), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(mass, 60000.0, 100.0);  // within one stone
+  EXPECT_EQ(t_min, 0.0);
+  EXPECT_NEAR(t_max, 8.0, 1e-12);  // the load leaves over the opening time
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    for (std::size_t j = i + 1; j < st.size(); ++j) {
+      // Undo the sailing (stones leave from where the hold is at their release) to compare the
+      // packing in the hold: no overlap, lower stones leave first.
+      const Vec3 pi = st[i].position - st[i].release_time * Vec3(0, 1, 0);
+      const Vec3 pj = st[j].position - st[j].release_time * Vec3(0, 1, 0);
+      ASSERT_GE((pi - pj).norm(), 0.5 * (st[i].diameter + st[j].diameter)) << i << " " << j;
+      if (pi.z() < pj.z()) {
+        EXPECT_LE(st[i].release_time, st[j].release_time);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace riprap::scene
