@@ -124,19 +124,21 @@ void read_contact(const ObjectReader& top, Scene& s) {
   d.bed_material = d.wall_material = d.stone;  // bed and walls of the same rock
   std::string rolling = "epsd";
   double rolling_damping = 0.5;
-  bool limit_force = false;
+  bool limit_force = false, limit_total = false;
   if (top.given("contact")) {
     const ObjectReader r(top.at("contact"), top.ptr("contact"),
-                         {"model", "rolling", "rolling_damping", "limit_force"});
+                         {"model", "rolling", "rolling_damping", "limit_force", "limit_total"});
     s.contact.enabled = r.choice("model", "none", {"none", "hertz_mindlin"}) == "hertz_mindlin";
     rolling = r.choice("rolling", rolling, {"epsd", "cdt", "none"});
     rolling_damping = r.number("rolling_damping", rolling_damping, Range::closed(0.0, 10.0));
     limit_force = r.boolean("limit_force", limit_force);
+    limit_total = r.boolean("limit_total", limit_total);
   }
   dem::ContactSpec c;
   c.restitution = m.restitution;
   c.friction = m.friction;
   c.limit_force = limit_force;
+  c.limit_total = limit_total;
   // Rolling resistance also resists spin about the contact normal (LIGGGHTS `torsionTorque on`):
   // without it a stone spinning about the bed normal never comes to rest.
   if (rolling == "epsd") c.rolling = dem::RollingEpsd{m.rolling_friction, rolling_damping, true};
