@@ -32,7 +32,8 @@ Timing time_runs(const scene::Scene& sc, int reps) {
   Timing out{};
   for (int r = 0; r < reps; ++r) {
     const double t0 = wall_seconds();
-    coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones, scene::make_run_controls(sc));
+    coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
+                                   scene::make_run_controls(sc));
     while (!sim.finished()) sim.advance_frame();
     t.push_back(wall_seconds() - t0);
     out.steps = sim.steps();
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : RIPRAP_SOURCE_DIR "/samples/paper-2.00.json";
   const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 15;
   const scene::Scene adaptive = scene::load_scene_file(path);
-  const scene::Scene fixed = scene::load_scene_file(path, {"time.max_step=0.0005", "time.relaxation_fraction=0.5"});
+  const scene::Scene fixed =
+      scene::load_scene_file(path, {"time.max_step=0.0005", "time.relaxation_fraction=0.5"});
   std::printf("bench_one_way: %s (%s), %d repetitions, one-way coupling, OMP threads as set\n",
               adaptive.name.c_str(), path.c_str(), reps);
   const Timing a = time_runs(adaptive, reps);
@@ -64,14 +66,17 @@ int main(int argc, char** argv) {
     ++n;
   }
   std::printf("%-34s %12s %12s %14s\n", "run", "median [s]", "min [s]", "steps");
-  std::printf("%-34s %12.4f %12.4f %14lld\n", "adaptive (drag relaxation, RK4)", a.median_s, a.min_s,
-              static_cast<long long>(a.steps));
+  std::printf("%-34s %12.4f %12.4f %14lld\n", "adaptive (drag relaxation, RK4)", a.median_s,
+              a.min_s, static_cast<long long>(a.steps));
   std::printf("%-34s %12.4f %12.4f %14lld\n", "baseline: fixed 0.5 ms step", f.median_s, f.min_s,
               static_cast<long long>(f.steps));
-  std::printf("speed-up vs fixed 0.5 ms step: %.1fx wall, %.1fx fewer steps\n", f.median_s / a.median_s,
-              static_cast<double>(f.steps) / static_cast<double>(a.steps));
-  std::printf("error of the adaptive step vs the 0.5 ms step over %zu landed stones: landing point "
-              "max %.2e m, landing time max %.2e s\n", n, max_dx, max_dt);
-  std::printf("budget 'well under a second': %.3f s = %.1f%% of 1 s\n", a.median_s, 100.0 * a.median_s);
+  std::printf("speed-up vs fixed 0.5 ms step: %.1fx wall, %.1fx fewer steps\n",
+              f.median_s / a.median_s, static_cast<double>(f.steps) / static_cast<double>(a.steps));
+  std::printf(
+      "error of the adaptive step vs the 0.5 ms step over %zu landed stones: landing point "
+      "max %.2e m, landing time max %.2e s\n",
+      n, max_dx, max_dt);
+  std::printf("budget 'well under a second': %.3f s = %.1f%% of 1 s\n", a.median_s,
+              100.0 * a.median_s);
   return 0;
 }

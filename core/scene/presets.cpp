@@ -248,9 +248,9 @@ std::vector<coupling::StoneInit> grab_stones(const Scene& s) {
 // Split-hopper barge: the load (bulk volume, porosity) fills the hold from its bottom doors at
 // z = depth - draft, packed loose (solid fraction 0.35) over the hold's plan area, so the packed
 // heap may stand higher than the hold's walls (random sequential addition cannot reach the 0.6
-// of dumped rock; a dry DEM settle in the hold would). The doors open over opening_time and the stones fall out
-// bottom layers first; the barge sails at vessel_speed along heading_deg meanwhile, so a stone
-// leaves from where the hold is at its release time, with the vessel's velocity.
+// of dumped rock; a dry DEM settle in the hold would). The doors open over opening_time and the
+// stones fall out bottom layers first; the barge sails at vessel_speed along heading_deg meanwhile,
+// so a stone leaves from where the hold is at its release time, with the vessel's velocity.
 std::vector<coupling::StoneInit> barge_stones(const Scene& s) {
   const ReleaseSpec& rel = s.release;
   std::vector<coupling::StoneInit> st = stones_for_volume(s, rel.load_volume * (1.0 - rel.porosity),

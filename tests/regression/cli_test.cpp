@@ -157,9 +157,11 @@ TEST(Cli, PaperSweepDriftGrowsWithCurrentSettlingBarelyChanges) {
   for (std::size_t c = 0; c < 5; ++c) {
     for (std::size_t k = 1; k < runs.size(); ++k) {
       EXPECT_GT(runs[k]["classes"][c]["drift_x"]["mean"].get<double>(),
-                runs[k - 1]["classes"][c]["drift_x"]["mean"].get<double>()) << "class " << c;
+                runs[k - 1]["classes"][c]["drift_x"]["mean"].get<double>())
+          << "class " << c;
       EXPECT_GE(runs[k]["classes"][c]["settling_time"]["mean"].get<double>(),
-                runs[k - 1]["classes"][c]["settling_time"]["mean"].get<double>()) << "class " << c;
+                runs[k - 1]["classes"][c]["settling_time"]["mean"].get<double>())
+          << "class " << c;
     }
     const double t1 = runs.front()["classes"][c]["settling_time"]["mean"].get<double>();
     const double t2 = runs.back()["classes"][c]["settling_time"]["mean"].get<double>();
