@@ -1,6 +1,9 @@
 # Report: the HTML throw-accuracy report from summary.json through the Mustache template in
 # templates/ (embedded into the binary at configure time, so the tool runs from anywhere).
-# Off-screen VTK figures join this folder with the rendering work.
+# Off-screen VTK figures join this folder with the rendering work; they draw into an OSMesa
+# context (../shared/TOOLCHAIN.md), found here so a machine without it fails at configure time.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 set(RIPRAP_TEMPLATE ${PROJECT_SOURCE_DIR}/templates/report.html)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RIPRAP_TEMPLATE})
 file(READ ${RIPRAP_TEMPLATE} RIPRAP_TEMPLATE_TEXT)
