@@ -117,10 +117,10 @@ int run_command(const RunOptions& o) {
     }
     progress.update(sim.progress(), true);
     facts.warnings = run_warnings(sim, fid);
+    // The report shows only the simulation's wall time, known here; summary.json is written
+    // once, last, with the output time that includes the report.
     const double t_out = wall_seconds();
-    facts.wall.total = t_out - t_start;
     io::OrderedJson summary = io::make_summary(sc, sim, facts);
-    io::write_text_atomic(o.out / "summary.json", summary.dump(2) + "\n");
     if (sc.output.report)
       io::write_text_atomic(o.out / "report.html", render::render_report(summary));
     facts.wall.output += wall_seconds() - t_out;

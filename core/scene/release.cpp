@@ -133,7 +133,6 @@ void read_barge(const ObjectReader& r, Scene& s) {
                      fmt::format("a draft below the depth ({:g} m): the barge must float", depth));
   }
   rel.position = Vec3(x, y, depth - rel.draft);
-  const double porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
   if (r.given("load_mass") == r.given("load_volume")) {
     throw InputError(r.ptr("load_mass"), r.given("load_mass") ? "both given" : "missing",
                      "exactly one of \"load_mass\" [kg] or \"load_volume\" (bulk) [m^3]");
@@ -148,7 +147,8 @@ void read_barge(const ObjectReader& r, Scene& s) {
     }
     if (n <= 0.0)
       throw InputError("/stones/gradation", "missing", "a gradation table for the load");
-    rel.load_volume = r.number("load_mass", Range::positive("kg")) / (rho / n) / (1.0 - porosity);
+    rel.load_volume =
+        r.number("load_mass", Range::positive("kg")) / (rho / n) / (1.0 - rel.porosity);
   }
   const double hold = rel.hold_length * rel.hold_width * rel.hold_height;
   if (rel.load_volume > hold) {
@@ -190,6 +190,9 @@ void read_release(const ObjectReader& top, Scene& s) {
                                        : Preset::point;
   check_key_uses(r, rel.preset);
   if (rel.preset == Preset::explicit_list) return read_explicit(r, s);
+  // Keys of other presets were refused above, so each is read once here with its default.
+  rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
+  rel.opening_time = r.number("opening_time", 1.0, Range{0.0, 600.0, true, false, "s"});
   if (rel.preset == Preset::barge) {
     read_barge(r, s);
   } else {
@@ -203,15 +206,7 @@ void read_release(const ObjectReader& top, Scene& s) {
               : order == "fine_first" ? ReleaseOrder::fine_first
                                       : ReleaseOrder::random;
   rel.solid_fraction = r.number("solid_fraction", 0.35, Range{0.0, 0.4, true, false, ""});
-  if (rel.preset == Preset::grab || rel.preset == Preset::barge) {
-    rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
-    rel.opening_time = r.number("opening_time", 1.0, Range{0.0, 600.0, true, false, "s"});
-  }
-  if (rel.preset == Preset::grab) {
-    rel.capacity = r.number("capacity", Range::positive("m^3"));
-    rel.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, true, true, ""});
-    rel.opening_time = r.number("opening_time", 1.0, Range{0.0, 600.0, true, false, "s"});
-  }
+  if (rel.preset == Preset::grab) rel.capacity = r.number("capacity", Range::positive("m^3"));
   rel.heading_deg = r.number("heading_deg", 0.0, Range::closed(-360.0, 360.0, "deg"));
   rel.starboard = r.choice("side", "starboard", {"starboard", "port"}) == "starboard";
   rel.edge_length = r.number("edge_length", 10.0, Range{0.0, 500.0, true, false, "m"});
