@@ -53,6 +53,20 @@ Impact wall_impact(const CoMaterial& mat, double radius, double v, double e, dou
   return imp;
 }
 
+// The analytic Hertz values against the printed oracle (0.5 %), then the simulated impact
+// against the analytic values (1 %, the acceptance of tests 1-2).
+void expect_hertz_impact(const Impact& imp, const Hertz& h, double d_ref, double f_ref,
+                         double t_ref, double E) {
+  EXPECT_NEAR(h.d_max, d_ref, 0.005 * d_ref);  // our formula vs the printed oracle
+  EXPECT_NEAR(h.f_max, f_ref, 0.005 * f_ref);
+  EXPECT_NEAR(h.t_c, t_ref, 0.005 * t_ref);
+  std::printf("E %.3g: d_max %.5g (%.5g) F_max %.5g (%.5g) t_c %.5g (%.5g)\n", E, imp.max_overlap,
+              h.d_max, imp.max_force, h.f_max, imp.duration, h.t_c);
+  EXPECT_NEAR(imp.max_overlap, h.d_max, 0.01 * h.d_max) << "max overlap, E = " << E;
+  EXPECT_NEAR(imp.max_force, h.f_max, 0.01 * h.f_max) << "max force, E = " << E;
+  EXPECT_NEAR(imp.duration, h.t_c, 0.01 * h.t_c) << "contact duration, E = " << E;
+}
+
 TEST(ChungOoi, Test1PairNormalImpactGlassAndLimestone) {
   // ORACLES 3, test 1: R = 0.010 m, v = +-10 m/s, dt 1e-7 s; e = 1.
   struct Case {
@@ -67,14 +81,7 @@ TEST(ChungOoi, Test1PairNormalImpactGlassAndLimestone) {
     const double mass = c.mat.rho * 4.0 / 3.0 * kPi * 1e-6;
     const auto& law = std::get<HertzMindlin>(m.stone_stone.law);
     const Hertz h = hertz_analytic(law.youngs_eff, 0.005, 0.5 * mass, 20.0);
-    EXPECT_NEAR(h.d_max, c.d_ref, 0.005 * c.d_ref);  // our formula vs the printed oracle
-    EXPECT_NEAR(h.f_max, c.f_ref, 0.005 * c.f_ref);
-    EXPECT_NEAR(h.t_c, c.t_ref, 0.005 * c.t_ref);
-    std::printf("E %.3g: d_max %.5g (%.5g) F_max %.5g (%.5g) t_c %.5g (%.5g)\n", c.mat.E,
-                imp.max_overlap, h.d_max, imp.max_force, h.f_max, imp.duration, h.t_c);
-    EXPECT_NEAR(imp.max_overlap, h.d_max, 0.01 * h.d_max) << "max overlap, E = " << c.mat.E;
-    EXPECT_NEAR(imp.max_force, h.f_max, 0.01 * h.f_max) << "max force";
-    EXPECT_NEAR(imp.duration, h.t_c, 0.01 * h.t_c) << "contact duration";
+    expect_hertz_impact(imp, h, c.d_ref, c.f_ref, c.t_ref, c.mat.E);
   }
 }
 
@@ -90,14 +97,7 @@ TEST(ChungOoi, Test2SphereOnRigidPlane) {
     const Impact imp = wall_impact(c.mat, 0.10, 0.2, 1.0, 1e-7, false, nullptr);
     const double mass = c.mat.rho * 4.0 / 3.0 * kPi * 1e-3;
     const Hertz h = hertz_analytic(c.mat.E / (1 - c.mat.nu * c.mat.nu), 0.10, mass, 0.2);
-    EXPECT_NEAR(h.d_max, c.d_ref, 0.005 * c.d_ref);
-    EXPECT_NEAR(h.f_max, c.f_ref, 0.005 * c.f_ref);
-    EXPECT_NEAR(h.t_c, c.t_ref, 0.005 * c.t_ref);
-    std::printf("E %.3g: d_max %.5g (%.5g) F_max %.5g (%.5g) t_c %.5g (%.5g)\n", c.mat.E,
-                imp.max_overlap, h.d_max, imp.max_force, h.f_max, imp.duration, h.t_c);
-    EXPECT_NEAR(imp.max_overlap, h.d_max, 0.01 * h.d_max) << "max overlap, E = " << c.mat.E;
-    EXPECT_NEAR(imp.max_force, h.f_max, 0.01 * h.f_max) << "max force";
-    EXPECT_NEAR(imp.duration, h.t_c, 0.01 * h.t_c) << "contact duration";
+    expect_hertz_impact(imp, h, c.d_ref, c.f_ref, c.t_ref, c.mat.E);
   }
 }
 
