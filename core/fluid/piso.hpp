@@ -87,6 +87,7 @@ class FluidSolver {
   const FluidSpec& spec() const { return spec_; }
   /// Coupling sources for the next step (alpha = 1, no exchange, no body force by default).
   CellSources& sources() { return sources_; }
+  const CellSources& sources() const { return sources_; }
   /// Initial condition: u(x) on every face node, p = 0; boundary values applied.
   template <class F>
   void set_velocity(F&& u_of_x);
