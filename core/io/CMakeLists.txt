@@ -1,7 +1,7 @@
 # I/O: summary.json now; VTK, HDF5 and checkpoints with the outputs work. Reads state, never
 # mutates it.
 add_library(riprap_io STATIC summary.cpp checkpoint.cpp)
-target_link_libraries(riprap_io PUBLIC riprap_scene nlohmann_json::nlohmann_json PRIVATE riprap_warnings)
+target_link_libraries(riprap_io PUBLIC riprap_scene riprap_analysis nlohmann_json::nlohmann_json PRIVATE riprap_warnings)
 
 # The VTK time series and results.h5 (docs/outputs.md). A library of its own so that binaries
 # that never write these files (most test binaries, the scene checker) neither link VTK and HDF5
