@@ -24,10 +24,10 @@ target_link_libraries(riprap_report PUBLIC riprap_render riprap_common nlohmann_
 # pays VTK rendering's start-up. vtk_module_autoinit is what makes the OpenGL2 and FreeType
 # overrides load: without it the images come out blank, silently (TOOLCHAIN.md).
 add_library(riprap_render STATIC offscreen.cpp chart_style.cpp plot_util.cpp figure_views.cpp
-            figure_charts.cpp figures.cpp run_data.cpp)
+            figure_charts.cpp figure_placement.cpp figures.cpp run_data.cpp)
 target_include_directories(riprap_render PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(HDF5 REQUIRED COMPONENTS C)
-target_link_libraries(riprap_render PUBLIC riprap_common PkgConfig::OSMESA ${RIPRAP_VTK_RENDER_MODULES}
+target_link_libraries(riprap_render PUBLIC riprap_common riprap_analysis PkgConfig::OSMESA ${RIPRAP_VTK_RENDER_MODULES}
                       nlohmann_json::nlohmann_json PRIVATE fmt::fmt HDF5::HDF5 riprap_warnings)
 vtk_module_autoinit(TARGETS riprap_render MODULES ${RIPRAP_VTK_RENDER_MODULES})
 # The GLX stubs in offscreen.cpp must be in the program's dynamic symbol table for GLEW to bind.

@@ -88,6 +88,21 @@ std::vector<Figure> render_run_figures(const RunData& r, const std::filesystem::
                          o.strip_half_width, o.porosity)};
   deposit_profile(r, folder / dep.file, o);
   out.push_back(dep);
+  if (r.design_area.size() >= 3) {
+    const analysis::Placement p = placement_of(r);
+    Figure tm{"thickness_map", "thickness_map.png", "Layer thickness map",
+              fmt::format("Bulk layer thickness from the resting stones: each stone's volume over "
+                          "(1 - porosity {:.2f}) spread over its plan footprint, on cells of "
+                          "{:.2f} m; dashed red: the design area.",
+                          r.design_porosity, p.map.h)};
+    thickness_map(r, p, folder / tm.file, o);
+    out.push_back(tm);
+    Figure th{"thickness_histogram", "thickness_histogram.png", "Thickness inside the design area",
+              "Share of the design area (map cells whose centre is inside) per thickness bin" +
+                  std::string(r.design_thickness > 0.0 ? "; red: the design thickness." : ".")};
+    thickness_histogram(r, p, folder / th.file, o);
+    out.push_back(th);
+  }
   return out;
 }
 

@@ -9,10 +9,13 @@
 //   drift_histogram drift distribution per class
 //   deposit_profile deposit thickness along the centreline
 //   settling_vs_current  mean settling time per class vs current speed over runs (fig. 2)
+//   thickness_map   plan x-y: layer thickness from the resting stones, design area, colour bar
+//   thickness_histogram  share of the design area per thickness bin, design thickness
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "analysis/placement.hpp"
 #include "render/run_data.hpp"
 
 namespace riprap::render {
@@ -44,6 +47,14 @@ void deposit_profile(const RunData& r, const std::filesystem::path& png,
                      const FigureOptions& o = {});
 void settling_vs_current(const std::vector<RunData>& runs, const std::filesystem::path& png,
                          const FigureOptions& o = {});
+
+/// Placement quality of the run's resting stones against its design (analysis/placement.hpp),
+/// from the summary (the same numbers as summary.json run.placement). Needs a design area.
+analysis::Placement placement_of(const RunData& r);
+void thickness_map(const RunData& r, const analysis::Placement& p, const std::filesystem::path& png,
+                   const FigureOptions& o = {});
+void thickness_histogram(const RunData& r, const analysis::Placement& p,
+                         const std::filesystem::path& png, const FigureOptions& o = {});
 
 /// Frames shown as side views: a third and two thirds of the way to the last landing, and the
 /// last frame (fewer when the history is short). Empty without a history.

@@ -101,6 +101,44 @@ void scene_facts(const Json& s, Data& d, double& speed, double& depth) {
   d.set("added_mass", fmt::format("{:g}", sc["added_mass"].get<double>()));
 }
 
+// The three quality goals of the trade in one paragraph each: accurate, sufficient, uniform
+// (summary.json run.placement, analysis/placement.hpp).
+std::string placement_text(const Json& p) {
+  const Json& a = p.at("accurate");
+  const Json& s = p.at("sufficient");
+  const Json& u = p.at("uniform");
+  std::string text = fmt::format(
+      "<b>Accurate:</b> {:.1f} % of the mass rests inside; the resting mass centroid lies {:.2f} m "
+      "along and {:.2f} m across the current from the area's centroid. ",
+      100.0 * a.at("mass_share_inside").get<double>(), a.at("along_current").get<double>(),
+      a.at("cross_current").get<double>());
+  if (s.at("coverage").is_number()) {
+    text += fmt::format(
+        "<b>Sufficient:</b> {:.1f} % of the design area has at least the design thickness of "
+        "{:.2f} m (mean {:.2f} m, porosity {:.2f}); {:.2f} m³ of {:.2f} m³ rock rests outside it "
+        "or left the domain. ",
+        100.0 * s.at("coverage").get<double>(), s.at("design_thickness").get<double>(),
+        s.at("mean_thickness_inside").get<double>(), s.at("porosity").get<double>(),
+        s.at("rock_volume_wasted").get<double>(), s.at("rock_volume").get<double>());
+  } else {
+    text += fmt::format(
+        "<b>Sufficient:</b> no design thickness given; mean thickness inside "
+        "{:.2f} m. ",
+        s.at("mean_thickness_inside").get<double>());
+  }
+  text += fmt::format("<b>Uniform:</b> coefficient of variation of the thickness {:.2f}",
+                      u.at("thickness_cv").get<double>());
+  const Json& patch = u.at("largest_thin_patch");
+  if (patch.is_object() && patch.at("cells").get<long>() > 0) {
+    const Json& c = patch.at("centre");
+    text += fmt::format(
+        "; the largest patch thinner than half the design thickness covers "
+        "{:.1f} m² around ({:.1f}, {:.1f}) m",
+        patch.at("area").get<double>(), c.at(0).get<double>(), c.at(1).get<double>());
+  }
+  return text + ".";
+}
+
 void run_facts(const Json& s, Data& d) {
   const Json& run = s["run"];
   d.set("version", s["riprap"]["version"].get<std::string>());
@@ -148,8 +186,11 @@ void run_facts(const Json& s, Data& d) {
     }
     d.set("design_text", text + ".");
     d.set("has_design", true);
+    d.set("placement_text", run.contains("placement") ? placement_text(run["placement"]) : "");
+    d.set("has_placement", run.contains("placement"));
   } else {
     d.set("has_design", false);
+    d.set("has_placement", false);
   }
   d.set("has_warnings", !run["warnings"].empty());
   d.set("warnings", warnings);

@@ -112,6 +112,9 @@ RunData load_run(const std::filesystem::path& dir, Json summary) {
       }
       r.design_thickness = num_or_nan(sc["design"].value("thickness", Json()));
       if (!std::isfinite(r.design_thickness)) r.design_thickness = 0.0;
+      r.design_porosity = sc["design"].value("porosity", 0.4);
+      const Json& cell = sc["design"].value("map_cell_size", Json("auto"));
+      r.design_map_cell_size = cell.is_number() ? cell.get<double>() : 0.0;
     }
     for (const auto& c : r.summary.at("classes")) {
       r.classes.push_back({c.at("class").get<int>(), c.at("diameter").get<double>(),

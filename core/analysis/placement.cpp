@@ -136,7 +136,7 @@ double auto_cell_size(const std::vector<DepositStone>& stones, double extent) {
   double h = extent / 100.0;  // no resting stone: a hundred cells across
   if (!d.empty()) {
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-    h = d[d.size() / 2];
+    h = 2.0 * d[d.size() / 2];
   }
   return std::max(h, extent / kMaxCellsPerSide);
 }

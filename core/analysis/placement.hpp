@@ -10,8 +10,10 @@
 // and porosity n holds (1 - n) T of rock per unit area (the definition of layer porosity;
 // Bosma, Verhagen, d'Angremond & Sint Nicolaas 2002, "Void porosity measurements in coastal
 // structures", Proc. 28th ICCE, who measured n = 0.33-0.45 for dumped rock layers).
-// Cell size rule ("auto"): h = the median diameter of the resting stones (a thickness over less
-// than one stone is either a stone or a hole), but at least 1/400 of the map's longer side.
+// Cell size rule ("auto"): h = twice the median diameter of the resting stones, but at least 1/400
+// of the map's longer side. Over one stone a thickness is either a stone or a hole; a design
+// layer is usually about two median stones thick, and a cell of that edge averages over about
+// four stones of one layer, which is what a survey of the layer can resolve.
 //
 // Metrics:
 //  accurate:   share of stones and of mass resting inside the area (even-odd rule on the resting

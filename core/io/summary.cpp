@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "analysis/placement.hpp"
 #include "common/error.hpp"
 #include "common/stats.hpp"
 #include "scene/gradation_report.hpp"
@@ -109,18 +110,6 @@ OrderedJson class_json(int cls, const ClassAcc& a) {
   return c;
 }
 
-// Even-odd rule (ray casting along +x): inside when a ray from (x, y) crosses the polygon's
-// edges an odd number of times.
-bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double y) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const auto& a = poly[i];
-    const auto& b = poly[j];
-    if ((a[1] > y) != (b[1] > y) && x < (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
-  }
-  return in;
-}
-
 // How much of the throw met the design: landed stones inside the design area by their landing
 // point (centre at first bed contact) and by where they came to rest (final centre; with
 // contacts they roll on), by count and by mass, of all stones.
@@ -132,11 +121,11 @@ OrderedJson design_json(const scene::Scene& sc, const coupling::OneWaySimulation
     const auto& tr = sim.tracks()[i];
     m_all += p.mass[i];
     if (tr.status != coupling::StoneStatus::landed) continue;
-    if (inside_polygon(sc.design.area, tr.landing_point.x(), tr.landing_point.y())) {
+    if (analysis::inside(sc.design.area, tr.landing_point.x(), tr.landing_point.y())) {
       ++inside;
       m_inside += p.mass[i];
     }
-    if (inside_polygon(sc.design.area, p.x[i].x(), p.x[i].y())) {
+    if (analysis::inside(sc.design.area, p.x[i].x(), p.x[i].y())) {
       ++rest_inside;
       m_rest += p.mass[i];
     }
@@ -148,6 +137,74 @@ OrderedJson design_json(const scene::Scene& sc, const coupling::OneWaySimulation
           {"mass_share_inside", m_all > 0.0 ? m_inside / m_all : 0.0},
           {"rest_inside", rest_inside},
           {"rest_mass_share_inside", m_all > 0.0 ? m_rest / m_all : 0.0}};
+}
+
+OrderedJson point_json(const analysis::Point2& p) {
+  return OrderedJson::array({p[0], p[1]});
+}
+
+analysis::PlacementSpec placement_spec(const scene::Scene& sc) {
+  analysis::PlacementSpec spec;
+  spec.area = sc.design.area;
+  spec.thickness = sc.design.thickness;
+  spec.porosity = sc.design.porosity;
+  spec.cell_size = sc.design.map_cell_size;
+  spec.current_direction_deg = sc.current.direction_deg;
+  return spec;
+}
+
+// Placement quality against the design (analysis/placement.hpp): accurate, sufficient, uniform.
+// Stones rest where the run left them (final centre of every landed stone).
+OrderedJson placement_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+  const auto& p = sim.particles();
+  std::vector<analysis::DepositStone> st(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    st[i] = {p.x[i].x(), p.x[i].y(), 2.0 * p.radius[i],
+             p.mass[i],  p.cls[i],   sim.tracks()[i].status == coupling::StoneStatus::landed};
+  }
+  const analysis::Placement r = analysis::evaluate_placement(placement_spec(sc), st);
+  OrderedJson classes = OrderedJson::array();
+  for (const analysis::ClassPlacement& c : r.classes) {
+    classes.push_back({{"class", c.cls},
+                       {"stones", c.stones},
+                       {"resting", c.resting},
+                       {"inside", c.inside},
+                       {"mass_share_inside", c.mass > 0.0 ? c.mass_inside / c.mass : 0.0},
+                       {"centroid_offset", point_json(c.centroid_offset)},
+                       {"along_current", c.along},
+                       {"cross_current", c.cross}});
+  }
+  const double n = static_cast<double>(r.stones);
+  OrderedJson out;
+  out["accurate"] = {{"share_inside", n > 0 ? static_cast<double>(r.inside) / n : 0.0},
+                     {"mass_share_inside", r.mass > 0.0 ? r.mass_inside / r.mass : 0.0},
+                     {"area_centroid", point_json(r.area_centroid)},
+                     {"centroid_offset", point_json(r.centroid_offset)},
+                     {"along_current", r.along_bias},
+                     {"cross_current", r.cross_bias},
+                     {"classes", classes}};
+  out["sufficient"] = {
+      {"design_thickness",
+       sc.design.thickness > 0.0 ? OrderedJson(sc.design.thickness) : OrderedJson(nullptr)},
+      {"porosity", sc.design.porosity},
+      {"coverage", r.coverage ? OrderedJson(*r.coverage) : OrderedJson(nullptr)},
+      {"mean_thickness_inside", r.mean_thickness_inside},
+      {"design_area", r.design_area},
+      {"rock_volume", r.rock_volume},
+      {"rock_volume_inside", r.rock_volume_inside},
+      {"rock_volume_wasted", r.rock_volume_wasted}};
+  OrderedJson patch = nullptr;
+  if (r.thin_patch) {
+    patch = {{"area", r.thin_patch->area},
+             {"cells", r.thin_patch->cells},
+             {"centre", point_json(r.thin_patch->centre)}};
+  }
+  out["uniform"] = {{"thickness_cv", r.thickness_cv}, {"largest_thin_patch", patch}};
+  out["map"] = {{"origin", {r.map.x0, r.map.y0}},
+                {"cell_size", r.map.h},
+                {"cells", {r.map.nx, r.map.ny}},
+                {"cells_inside", r.cells_inside}};
+  return out;
 }
 
 OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
@@ -200,9 +257,13 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
   if (!sc.design.area.empty() || sc.design.thickness > 0.0) {
     OrderedJson area = OrderedJson::array();
     for (const auto& v : sc.design.area) area.push_back({v[0], v[1]});
-    s["design"] = {{"area", area},
-                   {"thickness", sc.design.thickness > 0.0 ? OrderedJson(sc.design.thickness)
-                                                           : OrderedJson(nullptr)}};
+    s["design"] = {
+        {"area", area},
+        {"thickness",
+         sc.design.thickness > 0.0 ? OrderedJson(sc.design.thickness) : OrderedJson(nullptr)},
+        {"porosity", sc.design.porosity},
+        {"map_cell_size", sc.design.map_cell_size > 0.0 ? OrderedJson(sc.design.map_cell_size)
+                                                        : OrderedJson("auto")}};
   }
   return s;
 }
@@ -283,7 +344,10 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
   run["exited"] = exited;
   run["in_flight"] = p.size() - landed - exited;
   run["warnings"] = facts.warnings;
-  if (sc.design.area.size() >= 3) run["design"] = design_json(sc, sim);
+  if (sc.design.area.size() >= 3) {
+    run["design"] = design_json(sc, sim);
+    run["placement"] = placement_json(sc, sim);
+  }
 
   OrderedJson out;
   out["riprap"] = {{"version", RIPRAP_VERSION}, {"summary_schema", 1}};

@@ -106,6 +106,8 @@ struct OutputSpec {
 struct DesignSpec {
   std::vector<std::array<double, 2>> area;  ///< polygon vertices (x, y) [m]; empty: none given
   double thickness = 0.0;                   ///< design layer thickness [m]; 0: none given
+  double porosity = 0.4;       ///< layer porosity of the placed rock (analysis/placement.hpp)
+  double map_cell_size = 0.0;  ///< thickness map cell [m]; 0: auto (2 x median resting diameter)
 };
 
 struct Scene {

@@ -266,8 +266,11 @@ void read_domain(const ObjectReader& top, Scene& s) {
 
 void read_design(const ObjectReader& top, Scene& s) {
   if (!top.given("design")) return;
-  const ObjectReader r(top.at("design"), top.ptr("design"), {"area", "thickness"});
+  const ObjectReader r(top.at("design"), top.ptr("design"),
+                       {"area", "thickness", "porosity", "map_cell_size"});
   s.design.thickness = r.number("thickness", 0.0, Range{0.0, 100.0, true, true, "m"});
+  s.design.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, false, true, ""});
+  s.design.map_cell_size = r.number("map_cell_size", 0.0, Range{0.0, 100.0, false, false, "m"});
   if (!r.given("area")) return;
   const Json& a = r.at("area");
   const std::string ptr = r.ptr("area");

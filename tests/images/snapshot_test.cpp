@@ -129,6 +129,18 @@ TEST(Figures, DepositProfileMatchesReference) {
     render::deposit_profile(test::synthetic_run(), p);
   });
 }
+TEST(Figures, ThicknessMapMatchesReference) {
+  const auto r = test::synthetic_run();
+  expect_matches_reference("thickness_map", [&](const fs::path& p) {
+    render::thickness_map(r, render::placement_of(r), p);
+  });
+}
+TEST(Figures, ThicknessHistogramMatchesReference) {
+  const auto r = test::synthetic_run();
+  expect_matches_reference("thickness_histogram", [&](const fs::path& p) {
+    render::thickness_histogram(r, render::placement_of(r), p);
+  });
+}
 TEST(Figures, SettlingVsCurrentMatchesReference) {
   expect_matches_reference("settling_vs_current",
                            [](const fs::path& p) { render::settling_vs_current(sweep(), p); });

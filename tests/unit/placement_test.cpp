@@ -135,10 +135,10 @@ TEST(Placement, MapKeepsEveryStonesVolume) {
   EXPECT_NEAR(bulk * 0.6, vol, 1e-12 * vol);
 }
 
-TEST(Placement, AutoCellIsTheMedianRestingDiameter) {
+TEST(Placement, AutoCellIsTwiceTheMedianRestingDiameter) {
   auto st = lattice(0, 0, [](int, int) { return false; });
   for (std::size_t k = 0; k < st.size(); ++k) st[k].diameter = k < 150 ? 0.2 : 0.4;
-  EXPECT_DOUBLE_EQ(auto_cell_size(st, 10.0), 0.4);
+  EXPECT_DOUBLE_EQ(auto_cell_size(st, 10.0), 0.8);
   EXPECT_DOUBLE_EQ(auto_cell_size(st, 1000.0), 1000.0 / 400.0);  // at most 400 cells a side
 }
 
