@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/plan.hpp"
 #include "common/archive.hpp"
 #include "common/error.hpp"
 
@@ -55,6 +56,21 @@ int main(int argc, char** argv) {
                          "Folder for comparison.html when several DIRs are given (default: the "
                          "first DIR)");
 
+  riprap::app::PlanOptions plan;
+  auto* plan_cmd = cli.add_subcommand(
+      "plan",
+      "Find where to release so that the load's resting mass centroid lands on a target; writes "
+      "DIR/planned-scene.json (ready to run) and DIR/plan.json");
+  plan_cmd->add_option("scene", plan.scene, "Scene file")->required()->check(CLI::ExistingFile);
+  plan_cmd
+      ->add_option("--target", plan.target, "X,Y [m], or \"design\" (the design area's centroid)")
+      ->required();
+  plan_cmd->add_option("--out,-o", plan.out, "Output folder (created)")->required();
+  plan_cmd->add_option("--set", plan.overrides, "Override one key: key.path=value (repeatable)");
+  plan_cmd->add_option("--tolerance", plan.tolerance,
+                       "Accepted distance of the centroid from the target [m] (default 0.05)");
+  plan_cmd->add_flag("--quiet,-q", plan.quiet, "No progress");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +82,7 @@ int main(int argc, char** argv) {
     if (*resume_cmd) return riprap::app::resume_command(resume);
     if (*check_cmd) return riprap::app::check_command(check_scene, check_overrides);
     if (*report_cmd) return riprap::app::report_command(report_dirs, report_out);
+    if (*plan_cmd) return riprap::app::plan_command(plan);
   } catch (const riprap::InputError& e) {
     std::fprintf(stderr, "riprap: error: %s\n", e.what());
     return 2;

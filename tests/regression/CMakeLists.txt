@@ -1,3 +1,3 @@
 riprap_add_test(test_regression regression
-  SOURCES cli_test.cpp contact_cli_test.cpp samples_test.cpp placement_cli_test.cpp
+  SOURCES cli_test.cpp contact_cli_test.cpp samples_test.cpp placement_cli_test.cpp plan_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
