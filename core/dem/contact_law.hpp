@@ -96,14 +96,16 @@ double hertz_contact_time(double youngs_eff, double r_eff, double m_eff, double 
 
 /// Geometry and kinematics of one touching contact.
 struct ContactGeom {
-  Vec3 n;                 ///< unit normal from j (or the wall) to i
-  double overlap;         ///< d_n > 0 [m]
-  double r_eff;           ///< R* [m]
-  double m_eff;           ///< m* [kg]
+  Vec3 n;          ///< unit normal from j (or the wall) to i
+  double overlap;  ///< d_n > 0 [m]
+  double r_eff;    ///< R* [m]
+  /// m* [kg] of the translational inertias, added mass included (m + m_a: the mass the
+  /// integrator moves, so the damping gives the requested restitution under water too)
+  double m_eff;
   double arm_i, arm_j;    ///< contact radii r - d_n/2 [m] (arm_j = 0 for a wall)
   Vec3 v_rel;             ///< v_i - v_j of the centres [m/s]
   Vec3 omega_i, omega_j;  ///< angular velocities [rad/s] (omega_j = 0 for a wall)
-  double mr2_i, mr2_j;    ///< m r^2 of each body, for the EPSD rolling inertia (mr2_j = 0: wall)
+  double mr2_i, mr2_j;    ///< m r^2 of each body (dry mass), EPSD rolling inertia (mr2_j = 0: wall)
 };
 
 /// Per-contact memory: Mindlin shear displacement and EPSD rolling spring torque.
@@ -213,7 +215,7 @@ inline void rolling_torque(const RollingEpsd& r, const ContactGeom& g, ContactHi
     tau = h.rolling;
   } else {
     const double ir = g.mr2_j > 0.0 ? 1.4 * g.mr2_i * g.mr2_j / (g.mr2_i + g.mr2_j)
-                                    : 1.4 * g.m_eff * g.r_eff * g.r_eff;
+                                    : 1.4 * g.mr2_i;  // wall: R* = r; rotation has no added mass
     tau = h.rolling - r.viscous_damping * 2.0 * std::sqrt(ir * kr) * w;
   }
   c.torque_i += tau;

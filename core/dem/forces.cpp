@@ -32,6 +32,7 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
     if (kb == ke) continue;
     const Vec3 xi = p.x[i], vi = p.v[i], wi = p.omega[i];
     const double ri = p.radius[i], mi = p.mass[i];
+    const double ei = mi + st.load[i].added_mass;  // inertia against contact forces (advance.hpp)
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
     bool any = false;
     [[maybe_unused]] double rim_speed = 0.0;
@@ -48,9 +49,9 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
       const double dist = std::sqrt(d2), overlap = rs - dist;
       if (overlap > overlap_limit * std::min(ri, rj) || !(dist > 0.0))
         overlap_error(p, i, p.id[j], overlap, overlap_limit * std::min(ri, rj));
-      const double mj = p.mass[j];
+      const double mj = p.mass[j], ej = mj + st.load[j].added_mass;
       const ContactGeom g{
-          d / dist,           overlap,     ri * rj / rs, mi * mj / (mi + mj), ri - 0.5 * overlap,
+          d / dist,           overlap,     ri * rj / rs, ei * ej / (ei + ej), ri - 0.5 * overlap,
           rj - 0.5 * overlap, vi - p.v[j], wi,           p.omega[j],          mi * ri * ri,
           mj * rj * rj};
       const ContactForce c = contact(law, roll, g, h, dt);
@@ -95,8 +96,8 @@ template <class Law, class Roll>
     return false;
   }
   if (overlap > overlap_limit * r) overlap_error(p, i, -1, overlap, overlap_limit * r);
-  const double m = p.mass[i];
-  const ContactGeom g{n,          overlap,      r,         m,  r - 0.5 * overlap, 0.0, p.v[i],
+  const double m = p.mass[i], me = m + st.load[i].added_mass;
+  const ContactGeom g{n,          overlap,      r,         me, r - 0.5 * overlap, 0.0, p.v[i],
                       p.omega[i], Vec3::Zero(), m * r * r, 0.0};
   const ContactForce c = contact<true>(law, roll, g, st.wall_history[i][slot], dt);
   st.wall_touch[i] |= bit;

@@ -83,8 +83,18 @@ void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> member
       if ((xi - p.x[j]).squaredNorm() >= cut * cut) return;
       new_partner.push_back(j);
       const ContactHistory* old = find(i, j);
-      if (!old && !asleep.empty()) old = find(j, i);  // the owner may have changed
-      new_history.push_back(old ? *old : ContactHistory{});
+      if (old || asleep.empty()) {
+        new_history.push_back(old ? *old : ContactHistory{});
+        return;
+      }
+      // The owner changed ((j, i) becomes (i, j)): the history is stored from the owner's side
+      // (shear displacement of i's contact point relative to j, rolling torque on i), so it
+      // changes sign with the roles.
+      old = find(j, i);
+      ContactHistory h = old ? *old : ContactHistory{};
+      h.shear = -h.shear;
+      h.rolling = -h.rolling;
+      new_history.push_back(h);
     });
   }
   for (; row <= n; ++row) new_offset[row] = static_cast<std::uint32_t>(new_partner.size());

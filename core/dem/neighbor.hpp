@@ -53,7 +53,9 @@ struct PairList {
   /// Rebuilds over `members` (ascending particle indices), keeping the history of pairs that
   /// were already listed. A pair is listed once, under its lower index; with `asleep` (one flag
   /// per particle, or empty) a pair of one sleeping and one awake stone is listed under the
-  /// awake one, so a loop over the awake stones' rows sees every pair that can change.
+  /// awake one, so a loop over the awake stones' rows sees every pair that can change. A pair
+  /// whose owner changes keeps its history with the sign of its shear and rolling parts flipped
+  /// (both are stored as seen from the owner).
   void rebuild(const Particles& p, std::span<const std::uint32_t> members, double r_max,
                CellGrid& grid, std::span<const std::uint8_t> asleep = {});
   /// True if a member moved more than skin/2 since the last build.
