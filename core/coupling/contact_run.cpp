@@ -1,10 +1,14 @@
 // The contact path of the run loop (see simulation.hpp): stones join the DEM when they are
-// released under water or reach the surface, the DEM advances them between join events with the
-// current's loads, and landing, exit and rest are read off after each advance.
+// released under water or reach the surface, the DEM advances them in outer steps on a fixed
+// time grid (cut at join events) with the current's loads, and landing (first contact with the
+// bed or a landed stone, located by the DEM inside its substeps), exit and rest are read off
+// after each outer step. Frames are recorded from that grid; one that falls between two outer
+// steps is recorded from a copy advanced to its time.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "common/error.hpp"
 #include "coupling/simulation.hpp"
 #include "dem/advance.hpp"
 
@@ -87,35 +91,6 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
   return l;
 }
 
-// A stone that comes down on the deposit may never touch the bed itself: it lands when it first
-// touches a stone that has landed (the deposit is part of the bed it builds), stamped at the end
-// of the outer step. Touching pairs are read off the DEM's Verlet list (every touching pair is
-// listed: touching stones take contact steps).
-void OneWaySimulation::land_on_deposit(double t) {
-  const dem::PairList& pl = dem_state_.pairs;
-  if (pl.offset.size() != p_.size() + 1) return;
-  const auto touches = [&](std::size_t i, std::size_t j) {
-    return (p_.x[i] - p_.x[j]).squaredNorm() < std::pow(p_.radius[i] + p_.radius[j], 2);
-  };
-  const auto land = [&](std::size_t i) {
-    StoneTrack& tr = tracks_[i];
-    tr.status = StoneStatus::landed;
-    tr.reached_bed = true;
-    tr.landing_time = tr.rest_time = t;
-    tr.landing_point = p_.x[i];
-  };
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    for (std::uint32_t k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
-      const std::size_t j = pl.partner[k];
-      if (p_.active[i] == 0 || p_.active[j] == 0 || !touches(i, j)) continue;
-      const bool li = tracks_[i].status == StoneStatus::landed;
-      const bool lj = tracks_[j].status == StoneStatus::landed;
-      if (li && !lj && tracks_[j].status == StoneStatus::moving) land(j);
-      if (lj && !li && tracks_[i].status == StoneStatus::moving) land(i);
-    }
-  }
-}
-
 void OneWaySimulation::advance_with_contacts(double t1) {
   const OneWayModel& m = model_;
   auto loads = [this](std::size_t i, const Vec3& x, const Vec3& v, double t) {
@@ -180,7 +155,6 @@ void OneWaySimulation::advance_with_contacts(double t1) {
       dem_state_.t = t_next;
     }
     t = t_next;
-    land_on_deposit(t);
     for (std::size_t i = 0; i < p_.size(); ++i) {
       if (p_.active[i] == 0) continue;
       StoneTrack& tr = tracks_[i];
@@ -204,6 +178,58 @@ void OneWaySimulation::advance_with_contacts(double t1) {
       }
     }
   }
+}
+
+void OneWaySimulation::advance_frame_with_contacts() {
+  const double h = controls_.outer_step;
+  const double eps = 1e-6 * h;
+  double t1 = frames_.back().time + controls_.frame_interval;
+  if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
+  for (;;) {
+    // Outer steps on the grid k h (k an integer: the same times whatever the frame interval),
+    // and to the fixed end time.
+    const double k = std::floor(t_ / h + 1e-6) + 1.0;
+    double target = k * h;
+    if (!controls_.auto_end && target > controls_.end_time - eps) target = controls_.end_time;
+    if (target > t1 + eps) break;  // the frame falls inside the next outer step
+    advance_with_contacts(target);
+    t_ = target;
+    if (controls_.auto_end && all_settled()) {
+      finished_ = true;  // rest is judged at every outer step; the last frame is recorded here
+      record_frame();
+      return;
+    }
+    if (!controls_.auto_end && t_ >= controls_.end_time - eps) {
+      finished_ = true;
+      record_frame();
+      return;
+    }
+    if (controls_.auto_end && t_ > time_cap_)
+      throw NumericalError("time cap", "t = " + std::to_string(t_) + " s",
+                           "stones are still moving long after their expected landing; the run "
+                           "was stopped instead of running on");
+    if (t_ >= t1 - eps) {
+      record_frame();
+      return;
+    }
+  }
+  record_frame_ahead(t1);
+}
+
+void OneWaySimulation::record_frame_ahead(double t_f) {
+  dem::Particles p = p_;
+  std::vector<StoneTrack> tracks = tracks_;
+  dem::DemState st = dem_state_;
+  const ContactTotals totals = totals_;
+  const double t = t_;
+  advance_with_contacts(t_f);
+  t_ = t_f;
+  record_frame();
+  p_ = std::move(p);
+  tracks_ = std::move(tracks);
+  dem_state_ = std::move(st);
+  totals_ = totals;
+  t_ = t;
 }
 
 }  // namespace riprap::coupling

@@ -66,24 +66,22 @@ bool OneWaySimulation::all_settled() const {
 
 void OneWaySimulation::advance_frame() {
   if (finished_) return;
+  if (contacts()) {
+    advance_frame_with_contacts();
+    return;
+  }
   double t1 = t_ + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
-  if (contacts()) {
-    advance_with_contacts(t1);
-  } else {
-    advance_point_particles(t1);
-  }
+  advance_point_particles(t1);
   t_ = t1;
   if (controls_.auto_end && all_settled()) {
-    // Point particles end at the last event rather than at the frame boundary after it; with
-    // contacts, rest is judged at frame ends.
-    if (!contacts()) {
-      double t_last = frames_.back().time;
-      for (const auto& tr : tracks_) {
-        t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
-      }
-      t_ = t_last;
+    // Point particles end at the last event rather than at the frame boundary after it (with
+    // contacts, advance_frame_with_contacts judges rest at every outer step).
+    double t_last = frames_.back().time;
+    for (const auto& tr : tracks_) {
+      t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
     }
+    t_ = t_last;
     finished_ = true;
   } else if (!controls_.auto_end && t_ >= controls_.end_time) {
     finished_ = true;

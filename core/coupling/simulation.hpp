@@ -8,8 +8,10 @@
 //    (one_way.hpp);
 //  - with contacts (Hertz-Mindlin DEM, dem/advance.hpp): contact-sized steps only for stones in
 //    or near contact, per-stone drag-relaxation steps in free flight; stones bounce, roll and
-//    pile up on the bed. A stone released above the water falls ballistically (air drag
-//    neglected) to its exact water-entry point before it joins the DEM.
+//    pile up on the bed. The DEM advances in outer steps of RunControls::outer_step on a fixed
+//    time grid, never cut at frame times, so the output cadence changes no result. A stone released
+//    above the water falls ballistically (air drag neglected) to its exact water-entry point before
+//    it joins the DEM.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -37,6 +39,11 @@ struct RunControls {
   bool auto_end = true;          ///< until every stone has landed and rests, or exited
   double end_time = 0.0;         ///< fixed end [s] when !auto_end
   double frame_interval = 0.05;  ///< [s] of simulated time between recorded frames
+  /// Contacts: length of the DEM's outer steps [s] (advance() calls; also cut at water-entry
+  /// events). They run on the grid k x outer_step whatever the output cadence; a frame time off
+  /// that grid is recorded from a copy of the state advanced to it and then dropped, so output
+  /// cadence never changes the integration.
+  double outer_step = 0.01;
 };
 
 struct ContactSetup {
@@ -114,10 +121,15 @@ class OneWaySimulation {
  private:
   void advance_point_particles(double t1);
   void advance_with_contacts(double t1);  // contact_run.cpp
-  void land_on_deposit(double t);
+  /// Contacts: advances on the outer-step grid to the next frame time, records the frame.
+  void advance_frame_with_contacts();
+  /// Contacts: records the frame at t_f (between two outer steps) from a copy of the state
+  /// advanced to t_f; the state itself stays at t_.
+  void record_frame_ahead(double t_f);
   /// Fluid load of stone i at state (x, v), time t, for the DEM (contact_run.cpp).
   dem::ParticleLoad stone_load(std::size_t i, const Vec3& x, const Vec3& v, double t) const;
-  /// Stone i touches (or has touched) the bed or the deposit: it feels the near-bed current.
+  /// Stone i has landed (on the bed or the deposit, dem_state_.landing_time): it feels the
+  /// near-bed current.
   bool near_bed(std::size_t i) const;
   void prepare_contacts(const ContactSetup& c);
   void record_frame();

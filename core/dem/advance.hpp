@@ -55,8 +55,9 @@
 //   w <- w + h/2 (T_contact + T_ext) / I
 // Added mass multiplies the inertia for contact forces too (CFDEM `nve/sphere/addedMass`).
 //
-// Events: state.landing_time / landing_position (first bed contact, located within the substep
-// where the overlap begins, at zero overlap along the drift velocity), state.touching (touches
+// Events: state.landing_time / landing_position (landing: first contact with the bed or with a
+// stone that landed in an earlier contact pass, i.e. the deposit; located within the substep
+// where that overlap begins, at zero overlap along the approach speed), state.touching (touches
 // anything at the last substep). Inactive stones (active == 0) are skipped entirely. Guards
 // (NumericalError naming the stone id): non-finite state or load, overlap > overlap_limit x smaller
 // radius, contact step below min_step, too many substeps.

@@ -141,6 +141,7 @@ void DemState::resize(const Particles& p) {
   still_time.resize(n, 0.0);
   sleep_load.resize(n, Vec3::Zero());
   wake_flag.resize(n, 0);
+  landed_now.resize(n, 0);
   kick.resize(n);
   load_ref.resize(n);
   slack.resize(n, std::numeric_limits<double>::infinity());

@@ -161,8 +161,10 @@ struct DemState {
   std::vector<Vec3> force, torque;            ///< contact force / torque of the last substep
   std::vector<double> inv_mass, inv_inertia;  ///< 1/m, 1/I (filled by resize)
   std::vector<ParticleLoad> load;             ///< external load at the current state
-  std::vector<double> landing_time;           ///< first bed contact [s]; NaN until it happens
-  std::vector<Vec3> landing_position;         ///< centre at first bed contact [m]
+  /// Landing: first contact with the bed or with a stone that had landed before (the deposit)
+  /// [s], located inside the substep where that contact begins; NaN until it happens.
+  std::vector<double> landing_time;
+  std::vector<Vec3> landing_position;      ///< centre at landing [m]
   std::vector<std::uint8_t> touching;      ///< 1 if the stone touched anything at the last substep
   std::vector<std::uint8_t> contact_mode;  ///< 1 if the stone took contact steps last call
   // Sleeping (only with DemModel::sleep.enabled):
@@ -170,16 +172,18 @@ struct DemState {
   std::vector<double> still_time;      ///< how long the rest criterion has held [s]
   std::vector<Vec3> sleep_load;        ///< load at zero velocity when it fell asleep [N]
   // Scratch (rebuilt every call; need not be saved):
-  std::vector<std::uint32_t> members;   ///< scratch: awake indices in contact mode
-  std::vector<std::uint32_t> list_set;  ///< scratch: members and sleepers (the pair list's)
-  std::vector<std::uint32_t> woken;     ///< scratch: sleepers to wake after this substep
-  std::vector<std::uint8_t> wake_flag;  ///< scratch: 1 while listed in `woken`
-  std::vector<KickCoeff> kick;          ///< scratch: half-kick coefficients (contact mode)
-  std::vector<LoadRef> load_ref;        ///< scratch: last load evaluation (contact mode)
-  bool pairs_dirty = false;             ///< scratch: ownership changed, rebuild the list
-  std::vector<double> slack;            ///< scratch: free-flight guarantee per particle [m]
-  std::size_t contacts = 0;             ///< touching pairs + wall contacts at the last substep
-  double t = 0.0;                       ///< current time [s]
+  std::vector<std::uint32_t> members;       ///< scratch: awake indices in contact mode
+  std::vector<std::uint32_t> list_set;      ///< scratch: members and sleepers (the pair list's)
+  std::vector<std::uint32_t> woken;         ///< scratch: sleepers to wake after this substep
+  std::vector<std::uint8_t> wake_flag;      ///< scratch: 1 while listed in `woken`
+  std::vector<std::uint8_t> landed_now;     ///< scratch: landed in the current contact pass
+  std::vector<std::uint32_t> new_landings;  ///< scratch: those stones (cleared after the pass)
+  std::vector<KickCoeff> kick;              ///< scratch: half-kick coefficients (contact mode)
+  std::vector<LoadRef> load_ref;            ///< scratch: last load evaluation (contact mode)
+  bool pairs_dirty = false;                 ///< scratch: ownership changed, rebuild the list
+  std::vector<double> slack;                ///< scratch: free-flight guarantee per particle [m]
+  std::size_t contacts = 0;                 ///< touching pairs + wall contacts at the last substep
+  double t = 0.0;                           ///< current time [s]
 
   /// Grows every per-particle array to p.size() (new stones start without history).
   void resize(const Particles& p);

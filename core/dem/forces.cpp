@@ -18,13 +18,32 @@ namespace {
                            " exceeds " + std::to_string(limit) + " m (time step too large?)");
 }
 
+/// Stamps the landing of stone a at its first contact with the bed or with a landed stone: the
+/// contact began within the last step dt, so go back along the approach speed vn (> 0 closing)
+/// to zero overlap (linear in the step, so the stamp does not depend on where the substeps
+/// fall), at most dt. The stone counts as landed for others from the next contact pass on (so a
+/// landing never chains through a touching cluster within one pass, whatever the pair order).
+inline void stamp_landing(DemState& st, const Particles& p, std::uint32_t a, double overlap,
+                          double vn, double dt, double t) {
+  const double back = vn > 0.0 ? std::min(overlap / vn, dt) : 0.0;
+  st.landing_time[a] = t - back;
+  st.landing_position[a] = p.x[a] - back * p.v[a];
+  st.landed_now[a] = 1;
+  st.new_landings.push_back(a);
+}
+
+/// Landed before this contact pass (see stamp_landing).
+inline bool landed(const DemState& st, std::uint32_t i) {
+  return !std::isnan(st.landing_time[i]) && !st.landed_now[i];
+}
+
 /// Pair contacts of the Verlet list, templated on the law so the kernel inlines (STYLE 2.6).
 /// Sleep: partners may be asleep (v = w = 0): they act as fixed obstacles (no reaction is
 /// applied to them) and are woken when the stone touching them moves faster at its contact
 /// rim than their rest speed.
 template <bool Sleep, class Law, class Roll>
 std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemState& st, double dt,
-                      double overlap_limit, const double* rest_speed) {
+                      double t, double overlap_limit, const double* rest_speed) {
   PairList& pl = st.pairs;
   std::size_t touching = 0;
   for (const std::uint32_t i : st.members) {
@@ -55,6 +74,14 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
           rj - 0.5 * overlap, vi - p.v[j], wi,           p.omega[j],          mi * ri * ri,
           mj * rj * rj};
       const ContactForce c = contact(law, roll, g, h, dt);
+      // Landing on the deposit: first contact with a stone that has landed.
+      if (std::isnan(st.landing_time[i]) != std::isnan(st.landing_time[j])) {
+        const double vn = -g.v_rel.dot(g.n);  // closing speed
+        if (std::isnan(st.landing_time[i]) && landed(st, j))
+          stamp_landing(st, p, i, overlap, vn, dt, t);
+        else if (std::isnan(st.landing_time[j]) && landed(st, i))
+          stamp_landing(st, p, j, overlap, vn, dt, t);
+      }
       fi += c.force;
       ti += c.torque_i;
       any = true;
@@ -130,15 +157,8 @@ std::size_t wall_loop(const BedLaw& bl, const BedRoll& br, const WallLaw& wl, co
                       : BedSurface::Nearest{(x - plane.point).dot(plane.normal), plane.normal};
     if (bed && wall_contact(bl, br, p, st, i, b.normal, b.distance, kBed, dt, lim)) {
       ++n;
-      if (std::isnan(st.landing_time[i])) {
-        // The contact began within the last step: go back along the velocity to zero overlap
-        // (linear in the step, so the stamp does not depend on where the substeps fall).
-        const double overlap = p.radius[i] - b.distance;
-        const double vn = -p.v[i].dot(b.normal);
-        const double back = vn > 0.0 ? std::min(overlap / vn, dt) : 0.0;
-        st.landing_time[i] = t - back;
-        st.landing_position[i] = x - back * p.v[i];
-      }
+      if (std::isnan(st.landing_time[i]))
+        stamp_landing(st, p, i, p.radius[i] - b.distance, -p.v[i].dot(b.normal), dt, t);
     }
     for (int a = 0; sides && a < 2; ++a) {
       n += wall_contact(wl, wr, p, st, i, Vec3::Unit(a), x[a] - lo[a], kXMin + 2 * a, dt, lim);
@@ -157,12 +177,15 @@ void contact_forces(const DemModel& m, DemState& st, const Particles& p, double 
                  m.stone_bed.law, m.stone_bed.rolling, m.stone_wall.law, m.stone_wall.rolling);
   n += std::visit(
       [&](const auto& law, const auto& roll) {
-        return m.sleep.enabled ? pair_loop<true>(law, roll, p, st, dt, m.overlap_limit,
-                                                 m.sleep.rest_speed.data())
-                               : pair_loop<false>(law, roll, p, st, dt, m.overlap_limit, nullptr);
+        return m.sleep.enabled
+                   ? pair_loop<true>(law, roll, p, st, dt, t, m.overlap_limit,
+                                     m.sleep.rest_speed.data())
+                   : pair_loop<false>(law, roll, p, st, dt, t, m.overlap_limit, nullptr);
       },
       m.stone_stone.law, m.stone_stone.rolling);
   st.contacts = n;
+  for (const std::uint32_t i : st.new_landings) st.landed_now[i] = 0;
+  st.new_landings.clear();
 }
 
 double contact_step(const DemModel& m, const DemState& st, const Particles& p, double v_max) {

@@ -6,8 +6,9 @@ namespace riprap::dem::detail {
 
 /// Zeroes and fills st.force / st.torque of the contact-mode members (st.members) with every
 /// pair and wall contact; updates contact histories, st.touching, st.contacts and the landing
-/// events (first bed contact, located at zero overlap by going back along the step's drift
-/// velocity, at most dt). dt is the step that led to this state.
+/// events (first contact with the bed or with a stone landed in an earlier pass, located at zero
+/// overlap by going back along the approach speed, at most dt). dt is the step that led to this
+/// state, t its end time.
 /// Throws NumericalError (naming the stone ids) if an overlap exceeds overlap_limit x the
 /// smaller radius or two centres coincide.
 void contact_forces(const DemModel& m, DemState& st, const Particles& p, double dt, double t);

@@ -62,7 +62,7 @@ void read_time(const ObjectReader& top, Scene& s) {
   if (!top.given("time")) return;
   const ObjectReader r(
       top.at("time"), top.ptr("time"),
-      {"end", "relaxation_fraction", "max_step", "dem_step", "dem_load_tolerance"});
+      {"end", "relaxation_fraction", "max_step", "outer_step", "dem_step", "dem_load_tolerance"});
   s.contact.dem.time.dem_step = r.number("dem_step", 0.0, Range::non_negative("s"));
   s.contact.dem.time.load_tolerance =
       r.number("dem_load_tolerance", s.contact.dem.time.load_tolerance, Range::closed(0.0, 0.5));
@@ -80,6 +80,7 @@ void read_time(const ObjectReader& top, Scene& s) {
   s.time.relaxation_fraction =
       r.number("relaxation_fraction", s.time.relaxation_fraction, Range{0.0, 0.5, true, false, ""});
   s.time.max_step = r.number("max_step", s.time.max_step, Range{0.0, 1.0, true, false, "s"});
+  s.time.outer_step = r.number("outer_step", s.time.outer_step, Range{0.0, 1.0, true, false, "s"});
 }
 
 void read_output(const ObjectReader& top, Scene& s) {

@@ -30,6 +30,7 @@ coupling::RunControls make_run_controls(const Scene& s) {
   rc.auto_end = s.time.auto_end;
   rc.end_time = s.time.end;
   rc.frame_interval = 1.0 / s.output.frames_per_second;
+  rc.outer_step = s.time.outer_step;
   return rc;
 }
 

@@ -94,6 +94,8 @@ struct TimeSpec {
   double end = 0.0;                   ///< [s] when !auto_end
   double relaxation_fraction = 0.05;  ///< one-way step = fraction x drag relaxation time
   double max_step = 0.05;             ///< [s]
+  /// Contacts: the DEM advances in steps of this length, never cut at frame times [s]
+  double outer_step = 0.01;
 };
 
 struct OutputSpec {
