@@ -116,6 +116,20 @@ inline void check_finite(const Particles& p, std::size_t i) {
     non_finite_error(p, i, "state (position, velocity or angular velocity; check the load)");
 }
 
+/// Rebuilds the pair list over st.list_set; a sleeper whose touching pair left the list (its
+/// partner was deactivated) is woken after the next substep (dem/advance.hpp, "Sleeping").
+inline void rebuild_pairs(const DemModel& m, DemState& st, const Particles& p,
+                          std::span<const std::uint8_t> asleep) {
+  std::vector<std::uint32_t> lost;
+  st.pairs.rebuild(p, st.list_set, m.r_max, st.grid, asleep, asleep.empty() ? nullptr : &lost);
+  st.pairs_dirty = false;
+  for (const std::uint32_t j : lost)
+    if (st.sleeping[j] && !st.wake_flag[j]) {
+      st.wake_flag[j] = 1;
+      st.woken.push_back(j);
+    }
+}
+
 /// Contact-mode substeps over st.members; false if a stone strayed from its straight line
 /// x0 + v0 (t - t0) by more than its slack (roll back).
 template <class Loads>
@@ -144,8 +158,7 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
   if (st.pairs.skin != m.skin || st.pairs.built_for != st.list_set || st.pairs_dirty ||
       st.pairs.needs_rebuild(p, st.members)) {
     st.pairs.skin = m.skin;
-    st.pairs.rebuild(p, st.list_set, m.r_max, st.grid, asleep);
-    st.pairs_dirty = false;
+    rebuild_pairs(m, st, p, asleep);
     ++s.rebuilds;
   }
   bool check_slack = false;
@@ -172,8 +185,7 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
         if ((p.x[i] - x0[i] - tk * v0[i]).squaredNorm() > st.slack[i] * st.slack[i]) return false;
     }
     if (moved2 > 0.25 * m.skin * m.skin || st.pairs_dirty) {
-      st.pairs.rebuild(p, st.list_set, m.r_max, st.grid, asleep);
-      st.pairs_dirty = false;
+      rebuild_pairs(m, st, p, asleep);
       ++s.rebuilds;
     }
     contact_forces(m, st, p, h, t);

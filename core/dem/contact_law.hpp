@@ -108,20 +108,27 @@ struct ContactGeom {
   double mr2_i, mr2_j;    ///< m r^2 of each body (dry mass), EPSD rolling inertia (mr2_j = 0: wall)
 };
 
-/// Per-contact memory: Mindlin shear displacement and EPSD rolling spring torque.
+/// Per-contact memory: Mindlin shear displacement and EPSD rolling spring torque, and (pairs
+/// with sleeping) the contact force a sleeper is held by (dem/advance.hpp, "Sleeping").
 struct ContactHistory {
   Vec3 shear = Vec3::Zero();    ///< xi [m], kept in the tangent plane
   Vec3 rolling = Vec3::Zero();  ///< M_k [N m], torque on i
+  /// Force on i at the last pass in which both stones were awake (zero when not touching):
+  /// frozen while one sleeps, the reference its contact force is compared with [N]
+  Vec3 force = Vec3::Zero();
 };
 /// Checkpoint (common/archive.hpp); vectors of histories are tagged with this layout version.
-inline constexpr std::uint32_t kContactHistoryLayout = 1;
+/// Layout 2 (session 3): + force.
+inline constexpr std::uint32_t kContactHistoryLayout = 2;
 inline void save(ArchiveWriter& ar, const ContactHistory& h) {
   ar.put(h.shear);
   ar.put(h.rolling);
+  ar.put(h.force);
 }
 inline void restore(ArchiveReader& ar, ContactHistory& h) {
   ar.get(h.shear);
   ar.get(h.rolling);
+  ar.get(h.force);
 }
 
 /// Result of one contact: force on i (j gets -force), torques on i and j.

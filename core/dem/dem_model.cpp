@@ -218,7 +218,7 @@ void restore(ArchiveReader& ar, DemState& s) {
   restore(ar, s.pairs);
   restore(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
-  s.wall_history.resize(ar.length(kWallSlots * 6 * sizeof(double)));
+  s.wall_history.resize(ar.length(kWallSlots * 9 * sizeof(double)));
   for (auto& row : s.wall_history)
     for (ContactHistory& h : row) restore(ar, h);
   ar.get(s.wall_touch);

@@ -40,10 +40,13 @@ inline bool landed(const DemState& st, std::uint32_t i) {
 /// Pair contacts of the Verlet list, templated on the law so the kernel inlines (STYLE 2.6).
 /// Sleep: partners may be asleep (v = w = 0): they act as fixed obstacles (no reaction is
 /// applied to them) and are woken when the stone touching them moves faster at its contact
-/// rim than their rest speed.
+/// rim than their rest speed, or when the force of the contact differs from the one the
+/// sleeper was held by (ContactHistory::force) by more than force_fraction x its explicit load
+/// (a support slides away or is lost, or a stone comes to lie on it).
 template <bool Sleep, class Law, class Roll>
 std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemState& st, double dt,
-                      double t, double overlap_limit, const double* rest_speed) {
+                      double t, double overlap_limit, const double* rest_speed,
+                      double force_fraction) {
   PairList& pl = st.pairs;
   std::size_t touching = 0;
   for (const std::uint32_t i : st.members) {
@@ -61,7 +64,16 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
       const Vec3 d = xi - p.x[j];
       const double rj = p.radius[j], rs = ri + rj, d2 = d.squaredNorm();
       ContactHistory& h = pl.history[k];
+      [[maybe_unused]] const auto wake = [&](const Vec3& f) {
+        if (!st.sleeping[j] || st.wake_flag[j]) return;
+        const double tol = force_fraction * st.load[j].force.norm();
+        if ((f - h.force).squaredNorm() > tol * tol) {
+          st.wake_flag[j] = 1;
+          st.woken.push_back(j);
+        }
+      };
       if (d2 >= rs * rs) {
+        if constexpr (Sleep) wake(Vec3::Zero());  // contact lost
         h = ContactHistory{};
         continue;
       }
@@ -92,8 +104,10 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
             st.wake_flag[j] = 1;
             st.woken.push_back(j);
           }
-          continue;
+          wake(c.force);  // the force it is held by changed
+          continue;       // h.force keeps the reference of the sleeper
         }
+        h.force = c.force;
       }
       st.force[j] -= c.force;
       st.torque[j] += c.torque_j;
@@ -179,8 +193,8 @@ void contact_forces(const DemModel& m, DemState& st, const Particles& p, double 
       [&](const auto& law, const auto& roll) {
         return m.sleep.enabled
                    ? pair_loop<true>(law, roll, p, st, dt, t, m.overlap_limit,
-                                     m.sleep.rest_speed.data())
-                   : pair_loop<false>(law, roll, p, st, dt, t, m.overlap_limit, nullptr);
+                                     m.sleep.rest_speed.data(), m.sleep.force_fraction)
+                   : pair_loop<false>(law, roll, p, st, dt, t, m.overlap_limit, nullptr, 0.0);
       },
       m.stone_stone.law, m.stone_stone.rolling);
   st.contacts = n;

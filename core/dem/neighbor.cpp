@@ -60,7 +60,8 @@ const ContactHistory* PairList::find(std::uint32_t i, std::uint32_t j) const {
 }
 
 void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> members, double r_max,
-                       CellGrid& grid, std::span<const std::uint8_t> asleep) {
+                       CellGrid& grid, std::span<const std::uint8_t> asleep,
+                       std::vector<std::uint32_t>* lost) {
   const std::size_t n = p.size();
   grid.build(p, members, 2.0 * r_max + skin);
   std::vector<std::uint32_t> new_offset(n + 1, 0);
@@ -94,10 +95,27 @@ void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> member
       ContactHistory h = old ? *old : ContactHistory{};
       h.shear = -h.shear;
       h.rolling = -h.rolling;
+      h.force = -h.force;
       new_history.push_back(h);
     });
   }
   for (; row <= n; ++row) new_offset[row] = static_cast<std::uint32_t>(new_partner.size());
+  if (lost && !asleep.empty()) {
+    // A pair that held a sleeper (non-zero reference force) and is no longer listed: its other
+    // stone left the set (deactivated). The sleeper has lost a support.
+    const auto listed = [&](std::uint32_t a, std::uint32_t b) {
+      for (std::uint32_t k = new_offset[a]; k < new_offset[a + 1]; ++k)
+        if (new_partner[k] == b) return true;
+      return false;
+    };
+    for (std::uint32_t a = 0; a + 1 < offset.size() && a < n; ++a)
+      for (std::uint32_t k = offset[a]; k < offset[a + 1]; ++k) {
+        const std::uint32_t b = partner[k];
+        if (history[k].force.squaredNorm() == 0.0 || listed(a, b) || listed(b, a)) continue;
+        if (asleep[a]) lost->push_back(a);
+        if (asleep[b]) lost->push_back(b);
+      }
+  }
   offset.swap(new_offset);
   partner.swap(new_partner);
   history.swap(new_history);

@@ -56,8 +56,11 @@ struct PairList {
   /// awake one, so a loop over the awake stones' rows sees every pair that can change. A pair
   /// whose owner changes keeps its history with the sign of its shear and rolling parts flipped
   /// (both are stored as seen from the owner).
+  /// With `lost`, sleepers of a touching pair (non-zero ContactHistory::force) that is no longer
+  /// listed (its other stone left the set) are appended to it.
   void rebuild(const Particles& p, std::span<const std::uint32_t> members, double r_max,
-               CellGrid& grid, std::span<const std::uint8_t> asleep = {});
+               CellGrid& grid, std::span<const std::uint8_t> asleep = {},
+               std::vector<std::uint32_t>* lost = nullptr);
   /// True if a member moved more than skin/2 since the last build.
   bool needs_rebuild(const Particles& p, std::span<const std::uint32_t> members) const;
   /// History of pair (i, j) if listed, else nullptr.

@@ -1,3 +1,8 @@
 riprap_add_test(test_regression regression
   SOURCES cli_test.cpp contact_cli_test.cpp samples_test.cpp
   LIBS nlohmann_json::nlohmann_json)
+
+# The paper sample run in-process (issue 11): output cadence and landing on the deposit.
+riprap_add_test(test_regression_landing regression
+  SOURCES landing_cadence_test.cpp
+  LIBS riprap_scene)

@@ -163,6 +163,55 @@ TEST(ContactCli, RiprapDepositLandsStaysAndSleepingDoesNotMoveIt) {
             0.6 * n8["run"]["time_stepping"]["contact_particle_steps"].get<double>());
 }
 
+/// Three 0.2 m stones stacked on the bed in 5 m of still water (asleep by the time of the hit),
+/// a fourth released beside the bottom one at 3 m/s hits it at t = 1.5 s (issue 11, defect 2).
+std::string hanging_stack(bool sleep) {
+  return R"({"water": {"depth": 5.0}, "current": {"mean_speed": 0.0},
+    "domain": {"x": [-10, 10], "y": [-10, 10]}, "time": {"end": 8},
+    "contact": {"model": "hertz_mindlin", "sleep": )" +
+         std::string(sleep ? "true" : "false") + R"(}, "fluid": {"drag": "schiller_naumann"},
+    "output": {"vtk": false, "hdf5": false, "report": false},
+    "release": {"preset": "explicit", "stones": [
+      {"position": [0, 0, 0.1001], "diameter": 0.2},
+      {"position": [0, 0, 0.3003], "diameter": 0.2},
+      {"position": [0, 0, 0.5005], "diameter": 0.2},
+      {"position": [-0.201, 0, 0.1001], "diameter": 0.2, "velocity": [3, 0, 0],
+       "release_time": 1.5}]}})";
+}
+
+TEST(ContactCli, KnockedStackFallsWithSleepingAsWithout) {
+  // A sleeper must wake when it loses its support: the stone above a knocked-away one falls
+  // (before: it stayed asleep at z = 0.5 m with nothing under it). Every stone ends on the bed
+  // or on another stone, and where it rests agrees with the run without sleeping within the
+  // tolerance of docs/dem.md ("Sleeping"): 10 % of its diameter plus 2 % of the distance it
+  // travelled (a collision carries a perturbation along: the knocked stone rolls 1.4 m).
+  const Json a = run_scene("stack_sleep", hanging_stack(true));
+  const Json b = run_scene("stack_awake", hanging_stack(false));
+  const auto& sa = a["stones"];
+  ASSERT_EQ(sa.size(), 4u);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    const double r = 0.5 * sa[i]["diameter"].get<double>();
+    const auto& x = sa[i]["final_position"];
+    bool supported = x[2].get<double>() < r * 1.01;  // on the bed
+    for (std::size_t j = 0; j < sa.size(); ++j)
+      if (j != i &&
+          distance(x, sa[j]["final_position"]) <
+              1.01 * (r + 0.5 * sa[j]["diameter"].get<double>()) &&
+          sa[j]["final_position"][2].get<double>() < x[2].get<double>())
+        supported = true;  // resting on a lower stone
+    EXPECT_TRUE(supported) << "stone " << i << " hangs at z = " << x[2].get<double>();
+    const double d = distance(x, b["stones"][i]["final_position"]);
+    const double travel = distance(x, sa[i]["release_point"]);
+    worst = std::max(worst, d / (0.1 * 2.0 * r + 0.02 * travel));
+    std::printf(
+        "stack stone %zu: z %.4f (no sleep %.4f), sleep vs no sleep %.2e m, travel %.3f m\n", i,
+        x[2].get<double>(), b["stones"][i]["final_position"][2].get<double>(), d, travel);
+  }
+  EXPECT_LT(worst, 1.0);
+  EXPECT_GE(a["run"]["time_stepping"]["sleep"]["woken"].get<int>(), 3);
+}
+
 /// One stone of diameter d resting on the flat bed in a uniform current of depth mean U.
 std::string stone_on_bed(double u, const std::string& bed_layer) {
   return R"({"water": {"depth": 5.0},
