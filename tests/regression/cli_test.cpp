@@ -142,7 +142,11 @@ TEST(Cli, PaperSampleReproducesTheStudysTrends) {
     const int c = st["class"].get<int>();
     ratio_sum[c] += ratio;
     ++n[c];
-    pushed += ratio > 1.0;
+    // A stone lands at its first contact with the bed or the deposit (docs/dem.md), so being
+    // pushed forward by those behind shows where it comes to rest, not in its landing drift.
+    const double rest_x =
+        st["final_position"][0].get<double>() - st["water_entry_point"][0].get<double>();
+    pushed += rest_x / limit > 1.0;
     held += ratio < 0.6;
   }
   for (int c = 0; c < 5; ++c) {
