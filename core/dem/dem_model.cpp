@@ -141,6 +141,7 @@ void DemState::resize(const Particles& p) {
   still_time.resize(n, 0.0);
   sleep_load.resize(n, Vec3::Zero());
   wake_flag.resize(n, 0);
+  landed_now.resize(n, 0);
   kick.resize(n);
   load_ref.resize(n);
   slack.resize(n, std::numeric_limits<double>::infinity());
@@ -217,7 +218,7 @@ void restore(ArchiveReader& ar, DemState& s) {
   restore(ar, s.pairs);
   restore(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
-  s.wall_history.resize(ar.length(kWallSlots * 6 * sizeof(double)));
+  s.wall_history.resize(ar.length(kWallSlots * 9 * sizeof(double)));
   for (auto& row : s.wall_history)
     for (ContactHistory& h : row) restore(ar, h);
   ar.get(s.wall_touch);

@@ -18,13 +18,35 @@ namespace {
                            " exceeds " + std::to_string(limit) + " m (time step too large?)");
 }
 
+/// Stamps the landing of stone a at its first contact with the bed or with a landed stone: the
+/// contact began within the last step dt, so go back along the approach speed vn (> 0 closing)
+/// to zero overlap (linear in the step, so the stamp does not depend on where the substeps
+/// fall), at most dt. The stone counts as landed for others from the next contact pass on (so a
+/// landing never chains through a touching cluster within one pass, whatever the pair order).
+inline void stamp_landing(DemState& st, const Particles& p, std::uint32_t a, double overlap,
+                          double vn, double dt, double t) {
+  const double back = vn > 0.0 ? std::min(overlap / vn, dt) : 0.0;
+  st.landing_time[a] = t - back;
+  st.landing_position[a] = p.x[a] - back * p.v[a];
+  st.landed_now[a] = 1;
+  st.new_landings.push_back(a);
+}
+
+/// Landed before this contact pass (see stamp_landing).
+inline bool landed(const DemState& st, std::uint32_t i) {
+  return !std::isnan(st.landing_time[i]) && !st.landed_now[i];
+}
+
 /// Pair contacts of the Verlet list, templated on the law so the kernel inlines (STYLE 2.6).
 /// Sleep: partners may be asleep (v = w = 0): they act as fixed obstacles (no reaction is
 /// applied to them) and are woken when the stone touching them moves faster at its contact
-/// rim than their rest speed.
+/// rim than their rest speed, or when the force of the contact differs from the one the
+/// sleeper was held by (ContactHistory::force) by more than force_fraction x its explicit load
+/// (a support slides away or is lost, or a stone comes to lie on it).
 template <bool Sleep, class Law, class Roll>
 std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemState& st, double dt,
-                      double overlap_limit, const double* rest_speed) {
+                      double t, double overlap_limit, const double* rest_speed,
+                      double force_fraction) {
   PairList& pl = st.pairs;
   std::size_t touching = 0;
   for (const std::uint32_t i : st.members) {
@@ -32,6 +54,7 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
     if (kb == ke) continue;
     const Vec3 xi = p.x[i], vi = p.v[i], wi = p.omega[i];
     const double ri = p.radius[i], mi = p.mass[i];
+    const double ei = mi + st.load[i].added_mass;  // inertia against contact forces (advance.hpp)
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
     bool any = false;
     [[maybe_unused]] double rim_speed = 0.0;
@@ -41,19 +64,36 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
       const Vec3 d = xi - p.x[j];
       const double rj = p.radius[j], rs = ri + rj, d2 = d.squaredNorm();
       ContactHistory& h = pl.history[k];
+      [[maybe_unused]] const auto wake = [&](const Vec3& f) {
+        if (!st.sleeping[j] || st.wake_flag[j]) return;
+        const double tol = force_fraction * st.load[j].force.norm();
+        if ((f - h.force).squaredNorm() > tol * tol) {
+          st.wake_flag[j] = 1;
+          st.woken.push_back(j);
+        }
+      };
       if (d2 >= rs * rs) {
+        if constexpr (Sleep) wake(Vec3::Zero());  // contact lost
         h = ContactHistory{};
         continue;
       }
       const double dist = std::sqrt(d2), overlap = rs - dist;
       if (overlap > overlap_limit * std::min(ri, rj) || !(dist > 0.0))
         overlap_error(p, i, p.id[j], overlap, overlap_limit * std::min(ri, rj));
-      const double mj = p.mass[j];
+      const double mj = p.mass[j], ej = mj + st.load[j].added_mass;
       const ContactGeom g{
-          d / dist,           overlap,     ri * rj / rs, mi * mj / (mi + mj), ri - 0.5 * overlap,
+          d / dist,           overlap,     ri * rj / rs, ei * ej / (ei + ej), ri - 0.5 * overlap,
           rj - 0.5 * overlap, vi - p.v[j], wi,           p.omega[j],          mi * ri * ri,
           mj * rj * rj};
       const ContactForce c = contact(law, roll, g, h, dt);
+      // Landing on the deposit: first contact with a stone that has landed.
+      if (std::isnan(st.landing_time[i]) != std::isnan(st.landing_time[j])) {
+        const double vn = -g.v_rel.dot(g.n);  // closing speed
+        if (std::isnan(st.landing_time[i]) && landed(st, j))
+          stamp_landing(st, p, i, overlap, vn, dt, t);
+        else if (std::isnan(st.landing_time[j]) && landed(st, i))
+          stamp_landing(st, p, j, overlap, vn, dt, t);
+      }
       fi += c.force;
       ti += c.torque_i;
       any = true;
@@ -64,8 +104,10 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
             st.wake_flag[j] = 1;
             st.woken.push_back(j);
           }
-          continue;
+          wake(c.force);  // the force it is held by changed
+          continue;       // h.force keeps the reference of the sleeper
         }
+        h.force = c.force;
       }
       st.force[j] -= c.force;
       st.torque[j] += c.torque_j;
@@ -95,8 +137,8 @@ template <class Law, class Roll>
     return false;
   }
   if (overlap > overlap_limit * r) overlap_error(p, i, -1, overlap, overlap_limit * r);
-  const double m = p.mass[i];
-  const ContactGeom g{n,          overlap,      r,         m,  r - 0.5 * overlap, 0.0, p.v[i],
+  const double m = p.mass[i], me = m + st.load[i].added_mass;
+  const ContactGeom g{n,          overlap,      r,         me, r - 0.5 * overlap, 0.0, p.v[i],
                       p.omega[i], Vec3::Zero(), m * r * r, 0.0};
   const ContactForce c = contact<true>(law, roll, g, st.wall_history[i][slot], dt);
   st.wall_touch[i] |= bit;
@@ -129,15 +171,8 @@ std::size_t wall_loop(const BedLaw& bl, const BedRoll& br, const WallLaw& wl, co
                       : BedSurface::Nearest{(x - plane.point).dot(plane.normal), plane.normal};
     if (bed && wall_contact(bl, br, p, st, i, b.normal, b.distance, kBed, dt, lim)) {
       ++n;
-      if (std::isnan(st.landing_time[i])) {
-        // The contact began within the last step: go back along the velocity to zero overlap
-        // (linear in the step, so the stamp does not depend on where the substeps fall).
-        const double overlap = p.radius[i] - b.distance;
-        const double vn = -p.v[i].dot(b.normal);
-        const double back = vn > 0.0 ? std::min(overlap / vn, dt) : 0.0;
-        st.landing_time[i] = t - back;
-        st.landing_position[i] = x - back * p.v[i];
-      }
+      if (std::isnan(st.landing_time[i]))
+        stamp_landing(st, p, i, p.radius[i] - b.distance, -p.v[i].dot(b.normal), dt, t);
     }
     for (int a = 0; sides && a < 2; ++a) {
       n += wall_contact(wl, wr, p, st, i, Vec3::Unit(a), x[a] - lo[a], kXMin + 2 * a, dt, lim);
@@ -156,12 +191,15 @@ void contact_forces(const DemModel& m, DemState& st, const Particles& p, double 
                  m.stone_bed.law, m.stone_bed.rolling, m.stone_wall.law, m.stone_wall.rolling);
   n += std::visit(
       [&](const auto& law, const auto& roll) {
-        return m.sleep.enabled ? pair_loop<true>(law, roll, p, st, dt, m.overlap_limit,
-                                                 m.sleep.rest_speed.data())
-                               : pair_loop<false>(law, roll, p, st, dt, m.overlap_limit, nullptr);
+        return m.sleep.enabled
+                   ? pair_loop<true>(law, roll, p, st, dt, t, m.overlap_limit,
+                                     m.sleep.rest_speed.data(), m.sleep.force_fraction)
+                   : pair_loop<false>(law, roll, p, st, dt, t, m.overlap_limit, nullptr, 0.0);
       },
       m.stone_stone.law, m.stone_stone.rolling);
   st.contacts = n;
+  for (const std::uint32_t i : st.new_landings) st.landed_now[i] = 0;
+  st.new_landings.clear();
 }
 
 double contact_step(const DemModel& m, const DemState& st, const Particles& p, double v_max) {
