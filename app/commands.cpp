@@ -89,8 +89,13 @@ std::unique_ptr<coupling::OneWaySimulation> make_simulation(
 coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
                                      const std::vector<coupling::StoneInit>& stones,
                                      const coupling::OneWaySimulation& sim) {
-  auto fid = coupling::choose_fidelity(sc.fluid.coupling, stones, sim.terminal_speeds(),
-                                       sc.water.depth, sc.water.present);
+  coupling::FidelityInput in;
+  in.request = sc.fluid.coupling;
+  in.depth = sc.water.depth;
+  in.water = sc.water.present;
+  in.water_density = sc.water.density;
+  in.gravity = sc.gravity.norm();
+  auto fid = coupling::choose_fidelity(in, stones, sim.terminal_speeds());
   if (sim.contacts()) {
     const auto& dem = sc.contact.dem;
     fid.contacts = fmt::format(

@@ -29,7 +29,9 @@ std::string point(const Json& p) {
 }
 
 // k of L = k V H / W^(1/6) implied by the class's mean drift (W in kg, V in m/s, H in m).
+// summary.json holds it as classes[].practice_k (core/io/summary.cpp); older summaries do not.
 std::string implied_k(const Json& cls, double speed, double depth) {
+  if (cls.contains("practice_k")) return num(cls["practice_k"], 2);
   if (!cls["drift_x"].is_object() || speed <= 0.0 || depth <= 0.0) return "–";
   const double w = cls["mass"].get<double>();
   return fmt::format(
@@ -101,12 +103,41 @@ void scene_facts(const Json& s, Data& d, double& speed, double& depth) {
   d.set("added_mass", fmt::format("{:g}", sc["added_mass"].get<double>()));
 }
 
+// The per-class verdict of the fidelity criterion (summary.json run.fidelity.classes).
+void fidelity_facts(const Json& f, Data& d) {
+  d.set("recommended", f.value("recommended", std::string("–")));
+  Data rows{Data::type::list};
+  const bool cloud = f.value("release", std::string()) == "compact";
+  for (const auto& c : f.value("classes", Json::array())) {
+    Data row;
+    row.set("class", std::to_string(c["class"].get<int>()));
+    row.set("diameter", num(c["diameter"], 3));
+    row.set("mode", c["mode"].get<std::string>());
+    row.set("w_s", num(c["terminal_speed"], 2));
+    row.set("measure",
+            cloud ? fmt::format("Z<sub>f</sub> = {:.1f} m", c["fallout_height"].get<double>())
+                  : fmt::format("w = {:.2f} m/s ({:.0f} % of w<sub>s</sub>)",
+                                c["plume_speed"].get<double>(),
+                                100.0 * c["plume_ratio"].get<double>()));
+    row.set("change", fmt::format("{:.1f} %", 100.0 * c["drift_change"].get<double>()));
+    row.set("verdict", c["exceeds_tolerance"].get<bool>() ? "two-way" : "one-way accurate");
+    rows.push_back(row);
+  }
+  d.set("has_fidelity_classes", !rows.is_empty_list());
+  d.set("fidelity_classes", rows);
+  d.set("fidelity_tolerance",
+        f.contains("tolerance")
+            ? fmt::format("{:.0f} %", 100.0 * f["tolerance"]["drift_change"].get<double>())
+            : "–");
+}
+
 void run_facts(const Json& s, Data& d) {
   const Json& run = s["run"];
   d.set("version", s["riprap"]["version"].get<std::string>());
   d.set("coupling", run["fidelity"]["coupling"].get<std::string>());
   d.set("fidelity_reason", run["fidelity"]["reason"].get<std::string>());
   d.set("contacts", run["fidelity"]["contacts"].get<std::string>());
+  fidelity_facts(run["fidelity"], d);
   const Json& ts = run["time_stepping"];
   std::string stepping = ts["integrator"].get<std::string>();
   if (ts.contains("relaxation_fraction")) {

@@ -89,7 +89,14 @@ OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, Cla
   return s;
 }
 
-OrderedJson class_json(int cls, const ClassAcc& a) {
+// k of the practice drift formula L = k V H / W^(1/6) (W stone mass [kg], V depth-mean current
+// [m/s], H depth [m]) that the class's mean drift implies; null without current or drift.
+OrderedJson practice_k(const ClassAcc& a, double speed, double depth) {
+  if (a.drift_x.count() == 0 || !(speed > 0.0) || !(depth > 0.0)) return nullptr;
+  return a.drift_x.mean() * std::pow(a.mass, 1.0 / 6.0) / (speed * depth);
+}
+
+OrderedJson class_json(int cls, const ClassAcc& a, double speed, double depth) {
   OrderedJson c;
   c["class"] = cls;
   c["diameter"] = a.diameter;
@@ -106,6 +113,7 @@ OrderedJson class_json(int cls, const ClassAcc& a) {
   c["drift"] = stats_json(a.drift);
   c["settling_time"] = stats_json(a.settling);
   c["rest_time"] = stats_json(a.rest);
+  c["practice_k"] = practice_k(a, speed, depth);
   return c;
 }
 
@@ -150,6 +158,58 @@ OrderedJson design_json(const scene::Scene& sc, const coupling::OneWaySimulation
           {"rest_mass_share_inside", m_all > 0.0 ? m_rest / m_all : 0.0}};
 }
 
+// The fidelity verdict (coupling/fidelity.hpp): the coupling that ran, the one the criterion
+// recommends, and per class the numbers behind it.
+OrderedJson fidelity_json(const coupling::FidelityChoice& f) {
+  OrderedJson j{{"coupling", f.coupling},
+                {"contacts", f.contacts},
+                {"reason", f.reason},
+                {"group_size", f.group_size},
+                {"fallout_height", f.fallout_height},
+                {"group_solid_fraction", f.group_solid_fraction},
+                {"cloud_effects_ignored", f.cloud_effects_ignored},
+                {"recommended", f.recommended},
+                {"tolerance",
+                 {{"drift_change", f.tolerance},
+                  {"meaning",
+                   "largest relative change of a class's mean drift (and fall time) that "
+                   "collective settling may cause while one-way coupling counts as accurate"}}},
+                {"release", release_kind_name(f.release)},
+                {"release_duration", f.release_duration},
+                {"fall_height", f.fall_height},
+                {"fall_time", f.fall_time},
+                {"max_drift_change", f.max_drift_change}};
+  if (f.release == coupling::ReleaseKind::compact) {
+    j["basis"] =
+        "Bush, Thurber & Blanchette (2003) fall-out height per class, Z_f = 9 (N <a^3> / a_k)^1/2";
+  } else if (f.release == coupling::ReleaseKind::sustained) {
+    j["basis"] = std::string("Morton, Taylor & Turner (1956) entrainment, ") + f.plume_source +
+                 " plume with the stones' slip";
+    j["plume"] = {{"source", f.plume_source},
+                  {"source_length", f.source_length},
+                  {"source_width", f.source_width},
+                  {"alpha", f.plume_source == "line" ? coupling::kAlphaLinePlume
+                                                     : coupling::kAlphaRoundPlume}};
+  }
+  OrderedJson cls = OrderedJson::array();
+  for (const auto& v : f.classes) {
+    cls.push_back({{"class", v.cls},
+                   {"count", v.count},
+                   {"diameter", v.diameter},
+                   {"terminal_speed", v.terminal_speed},
+                   {"mode", f.release == coupling::ReleaseKind::compact     ? "cloud"
+                            : f.release == coupling::ReleaseKind::sustained ? "plume"
+                                                                            : "individual"},
+                   {"fallout_height", v.fallout_height},
+                   {"plume_speed", v.plume_speed},
+                   {"plume_ratio", v.plume_ratio},
+                   {"drift_change", v.drift_change},
+                   {"exceeds_tolerance", v.exceeds_tolerance}});
+  }
+  j["classes"] = cls;
+  return j;
+}
+
 OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
   OrderedJson s;
   s["name"] = sc.name;
@@ -176,7 +236,11 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
     }
     s["current"]["profile_samples"] = {{"z", z}, {"speed", u}};
   }
+  s["stone_shape"] = {{"shape", sc.stones.rock ? "rock" : "sphere"},
+                      {"sphericity", sc.stones.sphericity},
+                      {"contact_radius", "volume-equivalent sphere"}};
   s["drag"] = std::string(coupling::drag_name(sc.fluid.drag));
+  s["drag_default"] = !sc.fluid.drag_given;
   s["drag_reference"] = std::string(coupling::drag_reference(sc.fluid.drag));
   s["added_mass"] = sc.fluid.added_mass;
   const char* presets[] = {"point", "bag", "explicit", "grab", "side_dump", "barge"};
@@ -232,19 +296,15 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
   std::size_t landed = 0, exited = 0;
   OrderedJson cls = OrderedJson::array();
   for (const auto& [k, a] : classes) {
-    cls.push_back(class_json(k, a));
+    cls.push_back(class_json(k, a,
+                             sim.model().water.present ? sim.model().current.depth_mean() : 0.0,
+                             sc.water.present ? sc.water.depth : 0.0));
     landed += a.landed;
     exited += a.exited;
   }
   OrderedJson run;
   run["version"] = RIPRAP_VERSION;
-  run["fidelity"] = {{"coupling", facts.fidelity.coupling},
-                     {"contacts", facts.fidelity.contacts},
-                     {"reason", facts.fidelity.reason},
-                     {"group_size", facts.fidelity.group_size},
-                     {"fallout_height", facts.fidelity.fallout_height},
-                     {"group_solid_fraction", facts.fidelity.group_solid_fraction},
-                     {"cloud_effects_ignored", facts.fidelity.cloud_effects_ignored}};
+  run["fidelity"] = fidelity_json(facts.fidelity);
   if (sim.contacts()) {
     const auto& c = sim.contact_totals();
     run["time_stepping"] = {

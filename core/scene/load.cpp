@@ -42,7 +42,17 @@ void read_water(const ObjectReader& top, Scene& s) {
   s.water.viscosity = r.number("kinematic_viscosity", 1.0e-6, Range::positive("m^2/s"));
 }
 
+// The default drag follows the stones' shape (scene.hpp FluidSpec).
+void default_drag(Scene& s) {
+  if (s.stones.rock) {
+    s.fluid.drag = coupling::Ganser{s.stones.sphericity};
+  } else {
+    s.fluid.drag = coupling::SchillerNaumann{};
+  }
+}
+
 void read_fluid(const ObjectReader& top, Scene& s) {
+  default_drag(s);
   if (!top.given("fluid")) return;
   const ObjectReader r(top.at("fluid"), top.ptr("fluid"), {"coupling", "drag", "added_mass"});
   const std::string c = r.choice("coupling", "auto", {"auto", "one_way", "two_way"});
@@ -53,8 +63,11 @@ void read_fluid(const ObjectReader& top, Scene& s) {
   }
   s.fluid.coupling =
       c == "one_way" ? coupling::CouplingRequest::one_way : coupling::CouplingRequest::automatic;
-  const std::string drag = r.choice("drag", "schiller_naumann", coupling::drag_names());
-  coupling::make_drag_law(drag, s.stones.sphericity, s.fluid.drag);
+  if (r.given("drag")) {
+    const std::string drag = r.choice("drag", "schiller_naumann", coupling::drag_names());
+    coupling::make_drag_law(drag, s.stones.sphericity, s.fluid.drag);
+    s.fluid.drag_given = true;
+  }
   s.fluid.added_mass = r.number("added_mass", 0.5, Range::closed(0.0, 2.0));
 }
 

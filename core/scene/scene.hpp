@@ -25,11 +25,22 @@ struct GradationClass {
   double density = 0.0;   ///< [kg/m^3]
 };
 
+/// Quarry rock when the scene names no shape: Wadell (1935) sphericity psi = pi^(1/3) (6 V)^(2/3)
+/// / A of a blocky stone. A cube has psi = (pi/6)^(1/3) = 0.806, a 2:1:1 block 0.768; EN 13383-1
+/// armourstone is blocky (most stones length/thickness LT <= 3, Rock Manual C683 section 3.4),
+/// so 0.8. At psi = 0.8 Ganser (1993) gives C_D = 1.38 at Re = 1e5 (Haider & Levenspiel 1989:
+/// 1.42), against 0.44 for a sphere.
+inline constexpr double kQuarryRockSphericity = 0.8;
+
 struct StonesSpec {
-  double density = 2650.0;              ///< default stone density [kg/m^3]
-  double sphericity = 1.0;              ///< Wadell sphericity, for shape-aware drag laws
-  std::vector<GradationClass> classes;  ///< table gradation; empty for a curve or explicit
-  GradationSpec gradation;              ///< kind table: see classes; else the curve sampled
+  double density = 2650.0;  ///< default stone density [kg/m^3]
+  /// /stones/shape: "sphere" (rock = false) or {"rock": {"sphericity": s}} (default: quarry rock
+  /// at kQuarryRockSphericity). The shape sets the default drag law only; contacts, volume, mass
+  /// and added mass use the volume-equivalent sphere.
+  bool rock = true;
+  double sphericity = kQuarryRockSphericity;  ///< Wadell sphericity (1 for a sphere)
+  std::vector<GradationClass> classes;        ///< table gradation; empty for a curve or explicit
+  GradationSpec gradation;                    ///< kind table: see classes; else the curve sampled
   bool continuous() const { return gradation.kind != GradationKind::table; }
 };
 
@@ -85,7 +96,10 @@ struct ContactSceneSpec {
 
 struct FluidSpec {
   coupling::CouplingRequest coupling = coupling::CouplingRequest::automatic;
-  coupling::DragLaw drag = coupling::SchillerNaumann{};
+  /// Default: follows the shape (Ganser 1993 at the stones' sphericity for rock,
+  /// Schiller-Naumann for spheres); drag_given: the scene named a law.
+  coupling::DragLaw drag = coupling::Ganser{kQuarryRockSphericity};
+  bool drag_given = false;
   double added_mass = 0.5;  ///< C_a
 };
 

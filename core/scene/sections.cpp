@@ -90,13 +90,50 @@ void read_curve(const ObjectReader& g, Scene& s) {
   finish_gradation(c);
 }
 
+// /stones/shape: "sphere" or {"rock": {"sphericity": s}}; the older /stones/sphericity (s < 1:
+// rock of that sphericity, 1: a sphere) is still read, but not together with "shape".
+void read_shape(const ObjectReader& r, StonesSpec& st) {
+  const Range psi{0.1, 1.0, true, false, ""};
+  if (r.given("sphericity")) {
+    if (r.given("shape")) {
+      throw InputError(
+          r.ptr("sphericity"), render(r.at("sphericity")),
+          "not with \"shape\": give the sphericity as {\"rock\": {\"sphericity\": s}}");
+    }
+    st.sphericity = r.number("sphericity", psi);
+    st.rock = st.sphericity < 1.0;
+    return;
+  }
+  if (!r.given("shape")) return;
+  const Json& j = r.at("shape");
+  const std::string allowed =
+      "\"sphere\" or {\"rock\": {\"sphericity\": s}} with s in (0.1, 1] (Wadell sphericity; "
+      "omitted: quarry rock, s = 0.8)";
+  if (j.is_string()) {
+    if (j.get<std::string>() != "sphere") {
+      const std::string near = nearest(j.get<std::string>(), {"sphere", "rock"});
+      throw InputError(r.ptr("shape"), render(j),
+                       (near.empty() ? "" : "did you mean \"" + near + "\"? ") + allowed);
+    }
+    st.rock = false;
+    st.sphericity = 1.0;
+    return;
+  }
+  if (!j.is_object() || !j.contains("rock")) throw InputError(r.ptr("shape"), render(j), allowed);
+  const ObjectReader shape(j, r.ptr("shape"), {"rock"});
+  const ObjectReader rock(shape.at("rock"), shape.ptr("rock"), {"sphericity"});
+  st.rock = true;
+  st.sphericity = rock.number("sphericity", kQuarryRockSphericity, psi);
+}
+
 }  // namespace
 
 void read_stones(const ObjectReader& top, Scene& s) {
   if (!top.given("stones")) return;
-  const ObjectReader r(top.at("stones"), top.ptr("stones"), {"density", "sphericity", "gradation"});
+  const ObjectReader r(top.at("stones"), top.ptr("stones"),
+                       {"density", "shape", "sphericity", "gradation"});
   s.stones.density = r.number("density", s.stones.density, Range::positive("kg/m^3"));
-  s.stones.sphericity = r.number("sphericity", 1.0, Range{0.1, 1.0, false, false, ""});
+  read_shape(r, s.stones);
   if (!r.given("gradation")) return;
   const ObjectReader g(
       r.at("gradation"), r.ptr("gradation"),

@@ -35,11 +35,50 @@ TEST(Scene, DefaultsOfSpec) {
   EXPECT_EQ(s.current.mean_speed, 0.0);
   EXPECT_EQ(s.stones.classes[0].density, 2650.0);
   EXPECT_EQ(s.material.youngs_modulus, 5.0e10);
-  EXPECT_EQ(coupling::drag_name(s.fluid.drag), "schiller_naumann");
+  // No shape given: quarry rock (sphericity 0.8) and the shape-aware Ganser drag.
+  EXPECT_TRUE(s.stones.rock);
+  EXPECT_EQ(s.stones.sphericity, 0.8);
+  EXPECT_EQ(coupling::drag_name(s.fluid.drag), "ganser");
+  EXPECT_NEAR(coupling::drag_cd(s.fluid.drag, 1e5), 1.38, 0.01);  // Ganser (1993) at psi 0.8
   EXPECT_EQ(s.fluid.added_mass, 0.5);
   EXPECT_TRUE(s.time.auto_end);
   EXPECT_EQ(s.output.frames_per_second, 20.0);
   EXPECT_TRUE(s.domain.contains(s.release.position));
+}
+
+TEST(Scene, StoneShapeSetsTheDefaultDrag) {
+  const auto with_stones = [](const std::string& stones, const std::string& fluid = "") {
+    return std::string(R"({"water": {"depth": 12.0}, "stones": {)") + stones +
+           R"(, "gradation": {"table": [{"diameter": 0.3, "count": 4}]}},)" + fluid +
+           R"( "release": {"preset": "point", "position": [0, 0, 11.5]}})";
+  };
+  const Scene sphere = load_scene_text(with_stones(R"("shape": "sphere")"));
+  EXPECT_FALSE(sphere.stones.rock);
+  EXPECT_EQ(coupling::drag_name(sphere.fluid.drag), "schiller_naumann");
+  const Scene rock = load_scene_text(with_stones(R"("shape": {"rock": {"sphericity": 0.7}})"));
+  EXPECT_TRUE(rock.stones.rock);
+  EXPECT_EQ(coupling::drag_name(rock.fluid.drag), "ganser");
+  // Ganser (1993) at psi = 0.7, Newton regime: C_D = 0.4305 K2 / (1 + 3305 / (Re K1 K2)) with
+  // K1 = 3 / (1 + 2 / sqrt(0.7)), K2 = 10^(1.8148 (-log10 0.7)^0.5743).
+  const double k1 = 3.0 / (1.0 + 2.0 / std::sqrt(0.7));
+  const double k2 = std::pow(10.0, 1.8148 * std::pow(-std::log10(0.7), 0.5743));
+  const double re = 1e6;
+  const double cd = k2 * (24.0 / (re * k1 * k2) * (1.0 + 0.1118 * std::pow(re * k1 * k2, 0.6567)) +
+                          0.4305 / (1.0 + 3305.0 / (re * k1 * k2)));
+  EXPECT_NEAR(coupling::drag_cd(rock.fluid.drag, re), cd, 1e-9 * cd);
+  // A named law wins over the shape's default; the sphericity still reaches shape-aware laws.
+  const Scene named = load_scene_text(with_stones(R"("shape": {"rock": {"sphericity": 0.7}})",
+                                                  R"("fluid": {"drag": "koch_hill_cfdem"},)"));
+  EXPECT_EQ(coupling::drag_name(named.fluid.drag), "koch_hill_cfdem");
+  EXPECT_TRUE(named.fluid.drag_given);
+  // Refusals name the key.
+  EXPECT_NE(error_of(with_stones(R"("shape": "cube")")).find("/stones/shape"), std::string::npos);
+  EXPECT_NE(error_of(with_stones(R"("shape": {"rock": {"sphericity": 1.5}})"))
+                .find("/stones/shape/rock/sphericity"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(with_stones(R"("shape": "sphere", "sphericity": 0.8)")).find("/stones/sphericity"),
+      std::string::npos);
 }
 
 TEST(Scene, OverridesAreValidatedLikeTheFile) {
