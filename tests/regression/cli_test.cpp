@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -227,3 +228,56 @@ TEST(Cli, DragOverrideChangesSettlingAsTheLawsTerminalSpeeds) {
 }
 
 }  // namespace
+
+namespace {
+
+// The practice formula L = k V H / W^(1/6) (V depth-mean current, H depth, W stone mass in kg),
+// with k = 0.74-0.9 from site practice for quarry rock, against a quarry-rock scene at 2 m/s:
+// single stones (no contacts) of 5, 50 and 279 kg from just under the surface of 15 m of water.
+// For a stone settling at w_s the quasi-steady drift is V h / w_s (h its fall height), so
+// k <= k_qs = h W^(1/6) / (H w_s); the spin-up lag keeps it above 0.6 k_qs (as for the paper
+// samples). In the Newton regime
+// w_s = 1.391 W^(1/6) / C_D^(1/2) m/s (s = 2.65), so k_qs = (h / H) C_D^(1/2) / 1.391: practice's
+// 0.74-0.9 asks for C_D ~ 1.1-1.6, what shape-aware laws give at sphericity 0.8 (Ganser 1993:
+// 1.38) and spheres (C_D 0.44, k ~ 0.48) do not.
+std::vector<double> practice_k(const std::string& set) {
+  const fs::path dir = scratch("practice_k");
+  fs::create_directories(dir);
+  std::ofstream(dir / "rock.json") << R"({"water": {"depth": 15.0},
+    "current": {"profile": "uniform", "mean_speed": 2.0},
+    "stones": {"gradation": {"table": [{"mass": 5, "count": 2}, {"mass": 50, "count": 2},
+                                       {"mass": 279, "count": 2}]}},
+    "release": {"preset": "point", "position": [0, 0, 14.8]},
+    "contact": {"model": "none"},
+    "output": {"vtk": false, "hdf5": false, "report": false}})";
+  const Result r = sh("run " + (dir / "rock.json").string() + " --out " + (dir / "out").string() +
+                      " --quiet " + set);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const Json s = Json::parse(slurp(dir / "out/summary.json"));
+  std::vector<double> k;
+  for (const auto& c : s["classes"]) {
+    const double kc = c["practice_k"].get<double>();
+    const double h = 14.8 - 0.5 * c["diameter"].get<double>();
+    const double k_qs = h * std::pow(c["mass"].get<double>(), 1.0 / 6.0) /
+                        (15.0 * c["terminal_speed"].get<double>());
+    EXPECT_LT(kc, k_qs) << "class " << c["class"];
+    EXPECT_GT(kc, 0.6 * k_qs) << "class " << c["class"];
+    std::printf("class %d: k = %.3f, k_qs = %.3f, w_s = %.3f m/s\n", c["class"].get<int>(), kc,
+                k_qs, c["terminal_speed"].get<double>());
+    k.push_back(kc);
+  }
+  fs::remove_all(dir);
+  return k;
+}
+
+}  // namespace
+
+TEST(Cli, QuarryRockDriftMatchesThePracticeFormula) {
+  // Default shape (quarry rock, Ganser drag): k within practice's 0.74-0.9 widened by 20 %.
+  for (const double k : practice_k("")) {
+    EXPECT_GT(k, 0.8 * 0.74);
+    EXPECT_LT(k, 1.2 * 0.9);
+  }
+  // Spheres under Schiller-Naumann drift about half as far: below the band.
+  for (const double k : practice_k("--set stones.shape=sphere")) EXPECT_LT(k, 0.8 * 0.74);
+}
