@@ -147,7 +147,8 @@ TEST(Conservation, ElasticFrictionlessEnergyOver1000Collisions) {
 
 TEST(Conservation, DampedFrictionalEnergyNeverGrows) {
   Box b = make_box(0.3, 0.5, 0.0);
-  double last = b.energy();
+  const double e0 = b.energy();
+  double last = e0;
   for (int k = 0; k < 2000; ++k) {
     advance(b.m, b.st, b.p, 2e-3, kNoLoad);
     if (b.st.contacts != 0) continue;
@@ -155,7 +156,9 @@ TEST(Conservation, DampedFrictionalEnergyNeverGrows) {
     EXPECT_LE(e, last * (1 + 1e-12)) << "energy grew at t = " << b.st.t;
     last = e;
   }
-  EXPECT_LT(last, 0.5 * b.energy() + 1.0);
+  // Restitution 0.3 keeps 9 % of the normal energy per impact and friction takes more: after
+  // 4 s of collisions at least half the initial energy is gone.
+  EXPECT_LT(last, 0.5 * e0);
 }
 
 TEST(Conservation, PairCollisionConservesMomentumToRoundOff) {

@@ -1,7 +1,9 @@
 #include "image_compare.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -87,6 +89,31 @@ ImageDifference compare_png(const std::filesystem::path& a, const std::filesyste
   }
   d.mean_block /= std::max(blocks, 1);
   return d;
+}
+
+int distinct_block_colours(const std::filesystem::path& f) {
+  const Rgb8 x = read(f);
+  if (x.w <= 0) return 0;
+  constexpr int kBlock = 16;
+  std::set<std::array<long, 3>> colours;
+  for (int by = 0; by < x.h; by += kBlock) {
+    for (int bx = 0; bx < x.w; bx += kBlock) {
+      std::array<long, 3> mean{0, 0, 0};
+      for (int k = 0; k < x.c; ++k) {
+        double sum = 0.0;
+        int n = 0;
+        for (int yy = by; yy < std::min(by + kBlock, x.h); ++yy) {
+          for (int xx = bx; xx < std::min(bx + kBlock, x.w); ++xx) {
+            sum += x.v[static_cast<std::size_t>((yy * x.w + xx) * x.c + k)];
+            ++n;
+          }
+        }
+        mean[static_cast<std::size_t>(k)] = std::lround(sum / n);
+      }
+      colours.insert(mean);
+    }
+  }
+  return static_cast<int>(colours.size());
 }
 
 }  // namespace riprap::test

@@ -18,5 +18,8 @@ struct ImageDifference {
 };
 
 ImageDifference compare_png(const std::filesystem::path& a, const std::filesystem::path& b);
+/// Number of distinct 16 x 16 block mean colours (rounded to integers); 0 for a missing or
+/// unreadable file, 1 for a blank image. A real figure has dozens.
+int distinct_block_colours(const std::filesystem::path& f);
 
 }  // namespace riprap::test

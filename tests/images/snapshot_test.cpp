@@ -3,6 +3,7 @@
 // mean colour (image_compare.hpp). A perturbed scene and each rendering option must change the
 // image beyond the tolerance, so the comparison can fail. References are updated on purpose:
 //   RIPRAP_UPDATE_REFERENCE=1 ctest --test-dir build -L images
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -47,9 +48,19 @@ void expect_matches_reference(const std::string& name, const Draw& draw) {
   draw(out);
   ASSERT_TRUE(fs::exists(out)) << out;
   const fs::path ref = fs::path(RIPRAP_REFERENCE_DIR) / (name + ".png");
+  // A broken render (blank, unreadable) fails in every mode.
+  ASSERT_GE(test::distinct_block_colours(out), 8) << name << ": blank or unreadable render " << out;
   if (std::getenv("RIPRAP_UPDATE_REFERENCE") != nullptr) {
+    // Update on purpose: the new reference replaces the old one, and the run says how much it
+    // changed. A missing reference still fails (it is created, to be checked and committed).
+    const bool had = fs::exists(ref);
+    if (had) {
+      std::printf("%s: reference updated; change against the old one: %s\n", name.c_str(),
+                  test::compare_png(out, ref).describe().c_str());
+    }
     fs::copy_file(out, ref, fs::copy_options::overwrite_existing);
-    GTEST_SKIP() << "reference updated: " << ref;
+    EXPECT_TRUE(had) << "no reference image " << ref << " existed; created it: check and commit";
+    return;
   }
   ASSERT_TRUE(fs::exists(ref)) << "no reference image " << ref
                                << " (create it with RIPRAP_UPDATE_REFERENCE=1)";

@@ -71,14 +71,16 @@ TEST(DragLaws, ShapeCorrectionsAtRe1e5) {
   }
 }
 
-TEST(DragLaws, StokesLimitIs24OverRe) {
-  // Every law reduces to Stokes drag, C_D Re / 24 -> 1, as Re -> 0 for an isolated sphere
-  // (within the 1-4 % by which the fits' low-Re ends differ, ORACLES.md 4.5 at Re = 0.1).
+TEST(DragLaws, EachLawReachesItsOwnCreepingFlowLimit) {
+  // As Re -> 0 an isolated sphere's C_D Re / 24 tends to each law's own limit: 1 (Stokes) for
+  // every law built on 24/Re (1 + ...), and 4.8^2 / 24 = 0.96 for Di Felice, whose Dallavalle
+  // C_D = (0.63 + 4.8 / Re^(1/2))^2 is 23.04 / Re there. At Re = 1e-8 the corrections are below
+  // 2e-6 (H-L: 0.186 Re^0.653; Dallavalle: 2 x 0.63 / 4.8 Re^(1/2) = 2.6e-5).
   for (const auto& name : drag_names()) {
     DragLaw law;
     ASSERT_TRUE(make_drag_law(name, 1.0, law));
-    const double ratio = drag_cd(law, 1e-4) * 1e-4 / 24.0;
-    EXPECT_NEAR(ratio, 1.0, 0.04) << name;
+    const double limit = name == "di_felice" ? 4.8 * 4.8 / 24.0 : 1.0;
+    EXPECT_NEAR(drag_cd(law, 1e-8) * 1e-8 / 24.0, limit, 3e-5) << name;
   }
 }
 
@@ -89,12 +91,15 @@ TEST(DragLaws, ContinuousAcrossRegimeSwitches) {
   EXPECT_NEAR(below, 0.4385, 5e-4);
   EXPECT_LT(std::abs(above / below - 1.0), 4e-3);
   // HKL-Benyahia switches between its low- and high-Re branches at Re_T2 (dense) and Re_T1
-  // (dilute): scan Re finely and bound the relative jump between neighbours.
+  // (dilute). C_D Re is proportional to F, whose steepest form F0 + F1 Re^2 has
+  // d ln F / d ln Re < 2, so between neighbours 0.1 % apart in Re it changes by less than
+  // 2 ln(1.001) = 0.2 %; a jump at a switch would show as more.
   for (double phi : {0.005, 0.05, 0.2}) {
     double prev = drag_cd(BenyahiaHkl{}, 0.01, 1.0 - phi) * 0.01;
-    for (double re = 0.0101; re < 1e4; re *= 1.01) {
+    for (double re = 0.01 * 1.001; re < 1e4; re *= 1.001) {
       const double cur = drag_cd(BenyahiaHkl{}, re, 1.0 - phi) * re;  // C_D Re, smooth in Re
-      EXPECT_LT(std::abs(cur / prev - 1.0), 0.03) << "phi " << phi << " Re " << re;
+      EXPECT_LT(std::abs(std::log(cur / prev)), 2.0 * std::log(1.001) * (1.0 + 1e-6))
+          << "phi " << phi << " Re " << re;
       prev = cur;
     }
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "coupling/one_way.hpp"
 
@@ -138,6 +139,43 @@ TEST(OneWay, DriftEqualsQuasiSteadyLimitWithoutSpinUp) {
   }
 }
 
+// Independent reference for drift_ratio(d, U, depth, false): equation (1) of one_way.hpp for a
+// sphere (rho_s 2650, C_a 0.5) released at rest 0.5 m under the surface of a uniform current,
+// written out here without the library: Schiller-Naumann, C_D = 24/Re (1 + 0.15 Re^0.687) below
+// Re = 1000 and 0.44 above, integrated by the explicit midpoint rule at 0.1 ms (second order:
+// the ratio is converged to 1e-5), landing interpolated linearly inside the last step; the
+// quasi-steady limit uses the Newton-regime w_s = (4 g (s - 1) d / (3 x 0.44))^(1/2) (Re > 1e5).
+double reference_drift_ratio(double d, double U, double depth) {
+  const double rho = 1000.0, nu = 1e-6, g = 9.81, s = 2.65, pi = std::acos(-1.0);
+  const double vol = pi * d * d * d / 6.0, m = s * rho * vol, m_eff = m + 0.5 * rho * vol;
+  const auto acc = [&](double vx, double vz, double& ax, double& az) {
+    const double ux = U - vx, uz = -vz, ur = std::hypot(ux, uz);
+    const double re = ur * d / nu;
+    const double cd = re <= 1000.0 ? 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)) : 0.44;
+    const double beta = 0.125 * pi * rho * d * d * cd * ur;  // F = beta (u - v)
+    ax = beta * ux / m_eff;
+    az = (-(m - rho * vol) * g + beta * uz) / m_eff;
+  };
+  double x = 0.0, z = depth - 0.5, vx = 0.0, vz = 1e-12;
+  const double dt = 1e-4, z_bed = 0.5 * d;
+  while (true) {
+    double ax, az, bx, bz;
+    acc(vx, vz, ax, az);
+    acc(vx + 0.5 * dt * ax, vz + 0.5 * dt * az, bx, bz);
+    const double xn = x + dt * (vx + 0.5 * dt * ax), zn = z + dt * (vz + 0.5 * dt * az);
+    if (zn <= z_bed) {
+      x += (xn - x) * (z - z_bed) / (z - zn);
+      break;
+    }
+    x = xn;
+    z = zn;
+    vx += dt * bx;
+    vz += dt * bz;
+  }
+  const double w = std::sqrt(4.0 * g * (s - 1.0) * d / (3.0 * 0.44));
+  return x / (U * (depth - 0.5 - z_bed) / w);
+}
+
 TEST(OneWay, DriftFromRestFallsShortByTheSpinUpLag) {
   // Released at rest, a stone needs about one relaxation time to pick up the current, so it
   // drifts less than U H / w_s. Where the relaxation length is short against the fall (fine
@@ -156,8 +194,13 @@ TEST(OneWay, DriftFromRestFallsShortByTheSpinUpLag) {
       EXPECT_LT(deep, 1.0) << d;
     }
   }
-  EXPECT_NEAR(drift_ratio(0.586, 1.0, 15.0, false), 0.708, 0.005);
-  EXPECT_NEAR(drift_ratio(0.15, 1.0, 15.0, false), 0.930, 0.005);
+  // Against the independent integration above (0.708 and 0.930).
+  for (double d : {0.15, 0.586}) {
+    const double ref = reference_drift_ratio(d, 1.0, 15.0);
+    std::printf("d = %.3f m: drift ratio %.4f, independent reference %.4f\n", d,
+                drift_ratio(d, 1.0, 15.0, false), ref);
+    EXPECT_NEAR(drift_ratio(d, 1.0, 15.0, false), ref, 1e-3) << d;
+  }
 }
 
 TEST(OneWay, LandingTimeIndependentOfStep) {
