@@ -133,6 +133,10 @@ RrmFit en13383_fit(const En13383Class& c, double density) {
       const double over_ell = std::max(0.0, y_of(m_ell, m50, n) - 0.5 * c.ell_max);
       const double under_eul = std::max(0.0, 0.5 * (1.0 + c.eul_min) - y_of(m_eul, m50, n));
       cost += 1e6 * (over_ell * over_ell + under_eul * under_eul);
+      if (c.mid > 0.0) {  // at most mid_max passing the intermediate sieve: keep a 0.05 margin
+        const double over_mid = std::max(0.0, y_of(mass(c.mid), m50, n) - (c.mid_max - 0.05));
+        cost += 1e6 * over_mid * over_mid;
+      }
       if (cost < best_cost) {
         best_cost = cost;
         best = {m50, n};

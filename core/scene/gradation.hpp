@@ -66,6 +66,11 @@ struct En13383Class {
   // Required share (by mass) finer than each limit: [lo, hi] fractions.
   double ell_max, nll_lo, nll_hi, nul_lo, nul_hi, eul_min;
   const char* source;  ///< table of the standard and of the Rock Manual
+  /// Coarse gradings: an intermediate sieve [m] with at most mid_max passing; 0 = none.
+  double mid = 0.0, mid_max = 1.0;
+  /// false: no available EN 13383-1 class list confirms the class (note says which were read).
+  bool standard = true;
+  const char* note = "";
 };
 const std::vector<En13383Class>& en13383_classes();
 /// The class of that name (case and spaces ignored: "lma10-60" works), or nullptr.

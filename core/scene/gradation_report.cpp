@@ -60,6 +60,19 @@ OJson en13383_check(const En13383Class& c, double density,
                     {"required", {lo[k], hi[k]}},
                     {"within", pass}};
   }
+  if (c.mid > 0.0) {  // the intermediate sieve of the wide CP gradings
+    const double d = en13383_limit_diameter(c, c.mid, density);
+    double below = 0.0;
+    for (const auto& [di, mi] : dm) below += di < d ? mi : 0.0;
+    const bool pass = below / total <= c.mid_max;
+    ok = ok && pass;
+    out["intermediate"] = {{"limit", c.mid},
+                           {"diameter", d},
+                           {"share_below", below / total},
+                           {"required", {0.0, c.mid_max}},
+                           {"within", pass}};
+  }
+  if (!c.standard) out["note"] = c.note;
   if (c.mem_lo > 0.0) {
     const bool pass = mean_mass >= c.mem_lo && mean_mass <= c.mem_hi;
     ok = ok && pass;

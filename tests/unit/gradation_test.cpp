@@ -129,9 +129,26 @@ TEST(Gradation, EachEn13383ClassReproducesItsLimits) {
     const double mem = total / static_cast<double>(st.size());
     std::printf("%-16s below ELL %5.2f%% NLL %5.2f%% NUL %6.2f%% EUL %6.2f%%  M_em %.4g kg\n",
                 e.name, 100 * below[0], 100 * below[1], 100 * below[2], 100 * below[3], mem);
+    // EN 13383-1:2002: CP 90/180 allows 0-20 % below NLL and 80-100 % below NUL, the other CP
+    // gradings 0-15 % and 90-100 %; the four wide ones at most 50 % through an intermediate
+    // sieve (CP 45/125 and 45/180: 63 mm, 63/180: 90 mm, 90/250: 125 mm).
+    const bool narrow = std::string(e.name) == "CP 90/180";
     EXPECT_LT(below[0], 0.05) << e.name;
-    EXPECT_LE(below[1], coarse ? 0.15 : 0.10) << e.name;
-    EXPECT_GE(below[2], coarse ? 0.90 : 0.70) << e.name;
+    EXPECT_LE(below[1], narrow ? 0.20 : coarse ? 0.15 : 0.10) << e.name;
+    EXPECT_GE(below[2], narrow ? 0.80 : coarse ? 0.90 : 0.70) << e.name;
+    const std::string n = e.name;
+    const double mid = n == "CP 45/125" || n == "CP 45/180" ? 63.0
+                       : n == "CP 63/180"                   ? 90.0
+                       : n == "CP 90/250"                   ? 125.0
+                                                            : 0.0;
+    if (mid > 0.0) {
+      double through = 0.0;
+      for (const auto& x : st) {
+        const double m = x.density * sphere_volume(x.diameter);
+        through += m < mass_of(mid) ? m : 0.0;
+      }
+      EXPECT_LE(through / total, 0.5) << e.name << " at the " << mid << " mm sieve";
+    }
     EXPECT_GT(below[3], coarse ? 0.98 : 0.97) << e.name;
     if (e.mem_lo > 0) {
       EXPECT_GE(mem, e.mem_lo) << e.name;
@@ -147,6 +164,13 @@ TEST(Gradation, EachEn13383ClassReproducesItsLimits) {
     }
     const auto j = gradation_summary(s, d, m, c);
     EXPECT_EQ(j["en13383"]["conforms"], true) << e.name << "\n" << j.dump(1);
+    EXPECT_EQ(j["en13383"].contains("intermediate"), mid > 0.0) << e.name;
+    if (coarse) {
+      EXPECT_EQ(j["en13383"]["nll"]["required"][1].get<double>(), narrow ? 0.20 : 0.15) << e.name;
+      EXPECT_EQ(j["en13383"]["nul"]["required"][0].get<double>(), narrow ? 0.80 : 0.90) << e.name;
+    }
+    // LMA 15-120 is in no EN 13383-1 class list available: marked, not silently standard.
+    EXPECT_EQ(j["en13383"].contains("note"), n == "LMA 15-120") << e.name;
   }
 }
 
