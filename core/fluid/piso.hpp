@@ -44,6 +44,7 @@
 #include <array>
 #include <vector>
 
+#include "common/archive.hpp"
 #include "fluid/boundary.hpp"
 #include "fluid/fluid_spec.hpp"
 #include "fluid/grid.hpp"
@@ -114,6 +115,14 @@ class FluidSolver {
   /// derivative only with ddt_fluid_fraction) and the cell where it occurs.
   /// sum_abs: sum over cells of |div(eps u) + d(eps)/dt| [1/s].
   double max_divergence(std::array<int, 3>* where = nullptr, double* sum_abs = nullptr) const;
+
+  /// Checkpoint of everything a later step reads (solver_state.cpp): the padded fields, the
+  /// coupling sources, clock, last step, CFL rate and first-step flag. Between steps only.
+  void save_state(ArchiveWriter& ar) const;
+  /// Restores a save_state() into a solver built from the same spec; stepping on is then
+  /// bit-identical to never having stopped. Throws CheckpointError if the grid or an array
+  /// size does not match.
+  void restore_state(ArchiveReader& ar);
 
  private:
   void load_sources();

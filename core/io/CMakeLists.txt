@@ -7,7 +7,8 @@ target_link_libraries(riprap_io PUBLIC riprap_scene nlohmann_json::nlohmann_json
 # that never write these files (most test binaries, the scene checker) neither link VTK and HDF5
 # nor pay VTK's start-up; only the run command and the io tests link it.
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
-add_library(riprap_io_files STATIC run_files.cpp vtk_files.cpp vtk_sequential.cpp hdf5_files.cpp)
+add_library(riprap_io_files STATIC run_files.cpp vtk_files.cpp vtk_sequential.cpp hdf5_files.cpp
+            flow_files.cpp hdf5_flow.cpp)
 # vtkSMPTools.h of VTK 9.1 is not valid C++20 (CWG 2237); this one file includes it as C++17.
 set_source_files_properties(vtk_sequential.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(riprap_io_files PUBLIC riprap_io

@@ -16,6 +16,7 @@
 #include "common/archive.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
+#include "fluid/solver_state.hpp"
 
 namespace riprap::io {
 
@@ -123,7 +124,7 @@ LoadedCheckpoint read_state_file(const fs::path& p) {
   ArchiveReader ar(body.substr(kHeaderBytes));
   LoadedCheckpoint c;
   c.file = p;
-  ar.begin("io::CheckpointRun", 1);
+  ar.begin("io::CheckpointRun", 2);
   ar.get(c.sequence);
   ar.get(c.version);
   ar.get(c.scene_json);
@@ -135,6 +136,7 @@ LoadedCheckpoint read_state_file(const fs::path& p) {
   const auto nf = ar.get<std::uint64_t>();
   ar.get(c.log_bytes);
   ar.get(c.log_crc);
+  c.has_flow = ar.get<std::uint8_t>() != 0;
   ar.get(c.state);
   if (!ar.at_end()) throw CheckpointError(p.string() + ": trailing bytes after the state");
   c.frames.resize(static_cast<std::size_t>(std::min<std::uint64_t>(nf, c.log_bytes)));
@@ -154,7 +156,11 @@ void read_frames(const fs::path& log, LoadedCheckpoint& c) {
                           c.file.filename().string() + " (CRC-32 mismatch)");
   check_header(used, kLogMagic, log);
   ArchiveReader ar(used.substr(kHeaderBytes));
-  for (auto& f : c.frames) coupling::restore(ar, f);
+  if (c.has_flow) c.flow.resize(c.frames.size());
+  for (std::size_t k = 0; k < c.frames.size(); ++k) {
+    coupling::restore(ar, c.frames[k]);
+    if (c.has_flow) fluid::restore(ar, c.flow[k]);
+  }
   if (!ar.at_end())
     throw CheckpointError(log.string() + ": holds more than the " +
                           std::to_string(c.frames.size()) + " frames of " +
@@ -235,6 +241,7 @@ Checkpointer::Checkpointer(const fs::path& dir, CheckpointCadence cadence,
   log_bytes_ = from.log_bytes;
   log_crc_ = from.log_crc;
   logged_frames_ = last_frames_ = from.frames.size();
+  has_flow_ = from.frames.empty() ? -1 : int(from.has_flow);
   sequence_ = from.sequence;
   // Newer checkpoints than the one resumed from are unusable (it was chosen as the newest
   // usable): remove them so that they cannot shadow the ones this segment writes.
@@ -253,9 +260,21 @@ bool Checkpointer::due(std::size_t frames) const {
   return cadence_.wall_seconds >= 0.0 && wall_seconds() - last_wall_ >= cadence_.wall_seconds;
 }
 
-void Checkpointer::append_frames(const std::vector<coupling::Frame>& frames) {
+void Checkpointer::append_frames(const std::vector<coupling::Frame>& frames,
+                                 const std::vector<fluid::FlowSnapshot>* flow) {
+  if (logged_frames_ < frames.size()) {
+    if (has_flow_ >= 0 && has_flow_ != int(flow != nullptr))
+      throw std::logic_error("Checkpointer: flow snapshots given for some frames only");
+    has_flow_ = flow != nullptr;
+    if (flow && flow->size() < frames.size())
+      throw std::logic_error("Checkpointer: " + std::to_string(frames.size()) + " frames, " +
+                             std::to_string(flow->size()) + " flow snapshots");
+  }
   ArchiveWriter ar;
-  for (std::size_t k = logged_frames_; k < frames.size(); ++k) coupling::save(ar, frames[k]);
+  for (std::size_t k = logged_frames_; k < frames.size(); ++k) {
+    coupling::save(ar, frames[k]);
+    if (flow) fluid::save(ar, (*flow)[k]);
+  }
   const std::string& b = ar.bytes();
   const fs::path log = folder_ / kLogName;
   write_all(log_fd_, b.data(), b.size(), log);
@@ -266,12 +285,13 @@ void Checkpointer::append_frames(const std::vector<coupling::Frame>& frames) {
 }
 
 fs::path Checkpointer::write(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
-                             const WallTimes& wall, double checkpoint_wall) {
-  append_frames(sim.frames());
+                             const WallTimes& wall, double checkpoint_wall,
+                             const std::vector<fluid::FlowSnapshot>* flow) {
+  append_frames(sim.frames(), flow);
   ++sequence_;
   ArchiveWriter ar;
   ar.bytes() = header_bytes(kStateMagic);
-  ar.begin("io::CheckpointRun", 1);
+  ar.begin("io::CheckpointRun", 2);
   ar.put(sequence_);
   ar.put(std::string(RIPRAP_VERSION));
   ar.put(scene.resolved_json);
@@ -283,6 +303,7 @@ fs::path Checkpointer::write(const scene::Scene& scene, const coupling::OneWaySi
   ar.put(static_cast<std::uint64_t>(sim.frames().size()));
   ar.put(log_bytes_);
   ar.put(log_crc_);
+  ar.put(static_cast<std::uint8_t>(has_flow_ == 1));
   ArchiveWriter state;
   sim.save_state(state);
   ar.put(state.bytes());

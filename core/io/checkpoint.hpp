@@ -9,7 +9,8 @@
 //                           final name, and one cut short anyway (a disk that lied) fails its
 //                           footer and the previous one is used.
 //   frames.rrfl             append-only log of every recorded frame (the history that results.h5
-//                           and the VTK series are rebuilt from on resume); each checkpoint
+//                           and the VTK series are rebuilt from on resume), each followed, in a
+//                           two-way run, by the grid-flow snapshot of that frame; each checkpoint
 //                           records the log's length and CRC-32 at that point, and a resume cuts
 //                           the log back to that length.
 // Checkpoints are taken only between frames (after advance_frame() and the frame files), so the
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "coupling/simulation.hpp"
+#include "fluid/flow_snapshot.hpp"
 #include "io/summary.hpp"
 #include "scene/scene.hpp"
 
@@ -47,9 +49,11 @@ struct LoadedCheckpoint {
   double checkpoint_wall = 0.0;  ///< of which writing checkpoints [s]
   std::uint64_t log_bytes = 0;
   std::uint32_t log_crc = 0;
-  std::vector<coupling::Frame> frames;  ///< every frame recorded up to the checkpoint
-  std::string state;                    ///< OneWaySimulation::save_state() bytes
-  std::vector<std::string> rejected;    ///< newer checkpoints that could not be used, and why
+  std::vector<coupling::Frame> frames;    ///< every frame recorded up to the checkpoint
+  bool has_flow = false;                  ///< the run logged a flow snapshot with each frame
+  std::vector<fluid::FlowSnapshot> flow;  ///< then one per frame, else empty
+  std::string state;                      ///< OneWaySimulation::save_state() bytes
+  std::vector<std::string> rejected;      ///< newer checkpoints that could not be used, and why
 };
 
 /// True if DIR/checkpoint holds at least one checkpoint file (usable or not).
@@ -75,14 +79,17 @@ class Checkpointer {
   /// Whether a checkpoint is due now, with this many frames recorded.
   bool due(std::size_t frames) const;
   /// Writes one (frame log first, then the state file); returns its path. wall: the times so far
-  /// (all segments), checkpoint_wall: of which checkpoints.
+  /// (all segments), checkpoint_wall: of which checkpoints. flow (two-way runs): the flow
+  /// snapshot of every frame, logged with it; every call of one run passes it, or none does.
   std::filesystem::path write(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
-                              const WallTimes& wall, double checkpoint_wall);
+                              const WallTimes& wall, double checkpoint_wall,
+                              const std::vector<fluid::FlowSnapshot>* flow = nullptr);
   /// The run finished: removes DIR/checkpoint.
   void remove();
 
  private:
-  void append_frames(const std::vector<coupling::Frame>& frames);
+  void append_frames(const std::vector<coupling::Frame>& frames,
+                     const std::vector<fluid::FlowSnapshot>* flow);
 
   std::filesystem::path folder_;
   CheckpointCadence cadence_;
@@ -90,6 +97,7 @@ class Checkpointer {
   std::uint64_t log_bytes_ = 0;
   std::uint32_t log_crc_ = 0;
   std::size_t logged_frames_ = 0;
+  int has_flow_ = -1;  ///< -1: no frame logged yet; else whether snapshots are logged
   std::uint64_t sequence_ = 0;
   double last_wall_ = 0.0;
   std::size_t last_frames_ = 0;

@@ -10,6 +10,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "io/hdf5_detail.hpp"
+#include "io/hdf5_flow.hpp"
 #include "io/vtk_files.hpp"
 
 namespace riprap::io {
@@ -17,40 +19,11 @@ namespace riprap::io {
 static_assert(std::is_same_v<hid_t, std::int64_t>, "HistoryWriter passes hid_t as int64_t");
 
 namespace fs = std::filesystem;
+using namespace h5;
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// Owns one HDF5 id and closes it with the matching H5?close.
-class Id {
- public:
-  Id(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
-    if (id_ < 0) throw std::runtime_error("HDF5: cannot " + what);
-  }
-  ~Id() {
-    if (id_ >= 0) close_(id_);
-  }
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-void check(herr_t r, const std::string& what) {
-  if (r < 0) throw std::runtime_error("HDF5: cannot " + what);
-}
-
-Id string_type() {
-  Id t(H5Tcopy(H5T_C_S1), H5Tclose, "copy the string type");
-  check(H5Tset_size(t, H5T_VARIABLE), "make a variable-length string type");
-  check(H5Tset_cset(t, H5T_CSET_UTF8), "set UTF-8");
-  return t;
-}
 
 /// The status enum (uint8): the codes of io::status_code().
 Id status_type() {
@@ -60,38 +33,6 @@ Id status_type() {
     check(H5Tenum_insert(t, status_code_name(c), &v), "insert a status name");
   }
   return t;
-}
-
-void attr_string(hid_t obj, const char* name, const std::string& value) {
-  Id t = string_type();
-  Id space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
-  Id a(H5Acreate2(obj, name, t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-       std::string("create attribute ") + name);
-  const char* s = value.c_str();
-  check(H5Awrite(a, t, &s), std::string("write attribute ") + name);
-}
-
-template <class T>
-void attr_scalar(hid_t obj, const char* name, hid_t mem_type, T value) {
-  Id space(H5Screate(H5S_SCALAR), H5Sclose, "create a scalar space");
-  Id a(H5Acreate2(obj, name, mem_type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-       std::string("create attribute ") + name);
-  check(H5Awrite(a, mem_type, &value), std::string("write attribute ") + name);
-}
-
-/// A small contiguous dataset written in one go; file type = memory type (native, little-endian
-/// on every platform we build for).
-template <class T>
-void dataset(hid_t loc, const char* name, hid_t type, const std::vector<hsize_t>& dims,
-             const std::vector<T>& data, const char* units = nullptr) {
-  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
-           "create a dataspace");
-  Id d(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
-       std::string("create dataset ") + name);
-  if (!data.empty())
-    check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
-          std::string("write dataset ") + name);
-  if (units) attr_string(d, "units", units);
 }
 
 void vec3_dataset(hid_t loc, const char* name, const std::vector<Vec3>& v, const char* units) {
@@ -176,50 +117,6 @@ struct HistoryWriter::Impl {
   Id status_t;
 };
 
-namespace {
-
-/// A chunked, shuffled, deflated dataset of shape [0, tail...], unlimited along axis 0.
-Id extensible(hid_t loc, const char* name, hid_t type, std::vector<hsize_t> tail,
-              hsize_t frames_per_chunk, const char* units) {
-  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{frames_per_chunk};
-  for (hsize_t t : tail) {
-    dims.push_back(t);
-    maxdims.push_back(t);
-    chunk.push_back(std::max<hsize_t>(t, 1));
-  }
-  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()), H5Sclose,
-           "create an extensible dataspace");
-  Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create a dataset property list");
-  check(H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()), "set the chunk size");
-  check(H5Pset_shuffle(dcpl), "set the shuffle filter");
-  check(H5Pset_deflate(dcpl, 1), "set the deflate filter");
-  Id d(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
-       std::string("create dataset /history/") + name);
-  if (units) attr_string(d, "units", units);
-  return d;
-}
-
-/// Grows d by k frames along axis 0 and writes data (k x row values) into the new rows.
-void append_rows(hid_t d, hid_t type, hsize_t k, const void* data, const char* what) {
-  Id old_space(H5Dget_space(d), H5Sclose, "get a dataspace");
-  const int rank = H5Sget_simple_extent_ndims(old_space);
-  std::array<hsize_t, 3> dims{}, start{}, count{};
-  check(H5Sget_simple_extent_dims(old_space, dims.data(), nullptr), "read dataset dims");
-  const hsize_t nf = dims[0];
-  dims[0] = nf + k;
-  check(H5Dset_extent(d, dims.data()), std::string("extend /history/") + what);
-  Id space(H5Dget_space(d), H5Sclose, "get a dataspace");
-  count = dims;
-  count[0] = k;
-  start[0] = nf;
-  check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
-        "select rows");
-  Id mem(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, "create a memory space");
-  check(H5Dwrite(d, type, mem, space, H5P_DEFAULT, data), std::string("write /history/") + what);
-}
-
-}  // namespace
-
 HistoryWriter::HistoryWriter(std::int64_t file, std::size_t n, std::size_t frames_per_chunk)
     : n_(n) {
   if (frames_per_chunk == 0)
@@ -286,6 +183,7 @@ struct ResultsFile::Impl {
   fs::path path, tmp;
   Id file;
   HistoryWriter history;
+  std::unique_ptr<FlowHistoryWriter> flow;
 };
 
 ResultsFile::ResultsFile(const fs::path& path, const scene::Scene& sc, std::size_t n) {
@@ -300,7 +198,7 @@ ResultsFile::ResultsFile(const fs::path& path, const scene::Scene& sc, std::size
     attr_string(file, "scene_name", sc.name);
     attr_string(file, "scene_json", sc.resolved_json);
     const hid_t id = file;
-    impl_.reset(new Impl{path, tmp, std::move(file), HistoryWriter(id, n)});
+    impl_.reset(new Impl{path, tmp, std::move(file), HistoryWriter(id, n), nullptr});
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);
@@ -316,7 +214,19 @@ ResultsFile::~ResultsFile() {
   fs::remove(tmp, ec);
 }
 
-void ResultsFile::append(std::span<const coupling::Frame> frames) {
+void ResultsFile::append(std::span<const coupling::Frame> frames,
+                         std::span<const fluid::FlowSnapshot> flows) {
+  if (!flows.empty() || impl_->flow) {
+    if (flows.size() != frames.size())
+      throw std::logic_error("ResultsFile::append: " + std::to_string(flows.size()) +
+                             " flow snapshots for " + std::to_string(frames.size()) + " frames");
+    if (!impl_->flow && !flows.empty()) {
+      if (impl_->history.frames() != 0)
+        throw std::logic_error("ResultsFile::append: flow snapshots start after frame 0");
+      impl_->flow = std::make_unique<FlowHistoryWriter>(hid_t(impl_->file), flows.front().grid);
+    }
+    if (impl_->flow) impl_->flow->append(frames, flows);
+  }
   constexpr std::size_t kBlock = 64;  // frames per extent: bounded buffer
   for (std::size_t f = 0; f < frames.size(); f += kBlock)
     impl_->history.append(frames.subspan(f, std::min(kBlock, frames.size() - f)));
@@ -330,11 +240,18 @@ std::size_t ResultsFile::frames_per_chunk() const {
   return impl_->history.frames_per_chunk();
 }
 
-void ResultsFile::finish(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+void ResultsFile::finish(const scene::Scene& sc, const coupling::OneWaySimulation& sim,
+                         const fluid::FlowSnapshot* last_flow) {
   if (!impl_) throw std::logic_error("ResultsFile::finish called twice");
   if (impl_->history.frames() != sim.frames().size())
     throw std::logic_error("ResultsFile::finish: " + std::to_string(impl_->history.frames()) +
                            " frames appended, the run has " + std::to_string(sim.frames().size()));
+  if (impl_->flow) {
+    if (last_flow == nullptr)
+      throw std::logic_error("ResultsFile::finish: the file has /flow but no last snapshot");
+    impl_->flow->write_last(*last_flow);
+    impl_->flow.reset();
+  }
   write_run(impl_->file, sc, sim);
   write_stones(impl_->file, sim);
   check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "flush " + impl_->tmp.string());
@@ -344,10 +261,11 @@ void ResultsFile::finish(const scene::Scene& sc, const coupling::OneWaySimulatio
 }
 
 void write_results_h5(const fs::path& path, const scene::Scene& sc,
-                      const coupling::OneWaySimulation& sim) {
+                      const coupling::OneWaySimulation& sim,
+                      const std::vector<fluid::FlowSnapshot>& flows) {
   ResultsFile f(path, sc, sim.particles().size());
-  f.append(sim.frames());
-  f.finish(sc, sim);
+  f.append(sim.frames(), flows);
+  f.finish(sc, sim, flows.empty() ? nullptr : &flows.back());
 }
 
 }  // namespace riprap::io

@@ -9,6 +9,8 @@
 //   /history/*        at frame cadence: time [nf], position/velocity/angular_velocity/
 //                     fluid_force/contact_force [nf,n,3], status [nf,n]; chunked, shuffle +
 //                     deflate (level 1), unlimited along the frame axis
+//   /flow/*           two-way runs only: planes of the grid flow per frame and the full last
+//                     frame (hdf5_flow.hpp)
 // Status is an HDF5 enum over uint8 (pending 0, in_flight 1, landed 2, exited 3), the codes of
 // io::status_code(). The file is written under a temporary name and renamed when complete.
 #include <cstddef>
@@ -20,6 +22,7 @@
 
 #include "coupling/simulation.hpp"
 #include "dem/particles.hpp"
+#include "fluid/flow_snapshot.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::io {
@@ -27,9 +30,11 @@ namespace riprap::io {
 /// Layout version stored in the root attribute layout_version; bump on any incompatible change.
 inline constexpr int kResultsLayoutVersion = 1;
 
-/// Writes results.h5-style output of a finished (or stopped) run to path.
+/// Writes results.h5-style output of a finished (or stopped) run to path; flows: one snapshot
+/// per frame of sim (two-way), or none.
 void write_results_h5(const std::filesystem::path& path, const scene::Scene& scene,
-                      const coupling::OneWaySimulation& sim);
+                      const coupling::OneWaySimulation& sim,
+                      const std::vector<fluid::FlowSnapshot>& flows = {});
 
 /// The /history group of an open file: datasets created empty (frame axis unlimited) and grown by
 /// append(), so a run can stream frames as it goes. Holds HDF5 ids; not copyable.
@@ -65,12 +70,17 @@ class ResultsFile {
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 
-  void append(std::span<const coupling::Frame> frames);
+  /// Appends frames to /history and, when flows is not empty (one snapshot per frame, two-way
+  /// runs), their planes to /flow (created at the first such call).
+  void append(std::span<const coupling::Frame> frames,
+              std::span<const fluid::FlowSnapshot> flows = {});
   std::size_t frames() const;
   std::size_t frames_per_chunk() const;
   /// Writes /run and /stones from the finished run (whose frames must all have been appended),
-  /// closes the file and renames it.
-  void finish(const scene::Scene& scene, const coupling::OneWaySimulation& sim);
+  /// and /flow/last from last_flow when the file has /flow (then it is required), closes the
+  /// file and renames it.
+  void finish(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
+              const fluid::FlowSnapshot* last_flow = nullptr);
 
  private:
   struct Impl;

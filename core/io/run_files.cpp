@@ -2,6 +2,9 @@
 
 #include <regex>
 #include <span>
+#include <stdexcept>
+
+#include "io/flow_files.hpp"
 
 namespace riprap::io {
 
@@ -16,7 +19,8 @@ void remove_previous_outputs(const fs::path& dir) {
   fs::remove(dir / "results.h5", ec);
   const fs::path vtk = dir / "vtk";
   if (!fs::is_directory(vtk)) return;
-  const std::regex ours(R"(stones_[0-9]{6}\.vtp|stones\.pvd|bed\.vtp|.*\.tmp)");
+  const std::regex ours(
+      R"(stones_[0-9]{6}\.vtp|stones\.pvd|bed\.vtp|flow_[0-9]{6}\.vti|flow\.pvd|.*\.tmp)");
   std::vector<fs::path> old;
   for (const auto& e : fs::directory_iterator(vtk))
     if (std::regex_match(e.path().filename().string(), ours)) old.push_back(e.path());
@@ -31,8 +35,8 @@ void remove_after_checkpoint(const fs::path& dir, std::size_t keep) {
   fs::remove(dir / "results.h5.tmp", ec);
   const fs::path vtk = dir / "vtk";
   if (!fs::is_directory(vtk)) return;
-  const std::regex frame(R"(stones_([0-9]{6,})\.vtp)");
-  const std::regex other(R"(stones\.pvd|bed\.vtp|.*\.tmp)");
+  const std::regex frame(R"((?:stones_|flow_)([0-9]{6,})\.(?:vtp|vti))");
+  const std::regex other(R"(stones\.pvd|flow\.pvd|bed\.vtp|.*\.tmp)");
   std::vector<fs::path> old;
   for (const auto& e : fs::directory_iterator(vtk)) {
     const std::string f = e.path().filename().string();
@@ -47,8 +51,9 @@ void remove_after_checkpoint(const fs::path& dir, std::size_t keep) {
 }  // namespace
 
 RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
-                             const coupling::OneWaySimulation& sim, Start start)
-    : dir_(dir), scene_(scene), sim_(sim) {
+                             const coupling::OneWaySimulation& sim, Start start,
+                             const std::vector<fluid::FlowSnapshot>* flow)
+    : dir_(dir), scene_(scene), sim_(sim), flow_(flow) {
   fs::create_directories(dir_);
   const auto& frames = sim_.frames();
   if (start == Start::fresh) {
@@ -69,10 +74,32 @@ RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
       if (fs::file_size(dir_ / "vtk" / name, ec) == 0 || ec)
         write_stones_vtp(dir_ / "vtk" / name, sim_.particles(), frames[k]);
       pvd_.push_back({frames[k].time, name});
+      if (flow_) {
+        const std::string fname = flow_frame_name(k);
+        if (fs::file_size(dir_ / "vtk" / fname, ec) == 0 || ec)
+          write_flow_vti(dir_ / "vtk" / fname, flows(k, k + 1)[0]);
+        flow_pvd_.push_back({frames[k].time, fname});
+      }
     }
     written_ = frames.size();
-    if (h5_) h5_->append(std::span(frames));
+    if (h5_) h5_->append(std::span(frames), flows(0, frames.size()));
   }
+}
+
+std::span<const fluid::FlowSnapshot> RunFileWriter::flows(std::size_t from, std::size_t to) const {
+  if (!flow_) return {};
+  if (flow_->size() < to)
+    throw std::logic_error("RunFileWriter: " + std::to_string(sim_.frames().size()) +
+                           " frames but only " + std::to_string(flow_->size()) +
+                           " flow snapshots (a two-way run records one per frame)");
+  return std::span(*flow_).subspan(from, to - from);
+}
+
+void RunFileWriter::write_flow_frame(std::size_t k) {
+  const std::string name = flow_frame_name(k);
+  const fluid::FlowSnapshot& s = flows(k, k + 1)[0];
+  write_flow_vti(dir_ / "vtk" / name, s);
+  flow_pvd_.push_back({sim_.frames()[k].time, name});
 }
 
 RunFileWriter::~RunFileWriter() = default;
@@ -85,6 +112,7 @@ void RunFileWriter::write_new_frames() {
       const std::string name = stones_frame_name(k);
       write_stones_vtp(dir_ / "vtk" / name, sim_.particles(), frames[k]);
       pvd_.push_back({frames[k].time, name});
+      if (flow_) write_flow_frame(k);
     }
   }
   written_ = frames.size();
@@ -94,7 +122,8 @@ void RunFileWriter::write_new_frames() {
   const std::size_t block = h5_ ? h5_->frames_per_chunk() : 0;
   if (h5_ && frames.size() - h5_->frames() >= block) {
     const std::size_t whole = (frames.size() - h5_->frames()) / block * block;
-    h5_->append(std::span(frames).subspan(h5_->frames(), whole));
+    const std::size_t from = h5_->frames();
+    h5_->append(std::span(frames).subspan(from, whole), flows(from, from + whole));
   }
 }
 
@@ -107,10 +136,16 @@ std::vector<fs::path> RunFileWriter::finish() {
     write_pvd(vtk / "stones.pvd", pvd_);
     written.push_back(vtk / "stones.pvd");
     written.push_back(vtk / "bed.vtp");
+    if (flow_ && !flow_pvd_.empty()) {
+      write_pvd(vtk / "flow.pvd", flow_pvd_);
+      written.push_back(vtk / "flow.pvd");
+    }
   }
   if (h5_) {
-    h5_->append(std::span(sim_.frames()).subspan(h5_->frames()));
-    h5_->finish(scene_, sim_);
+    const std::size_t from = h5_->frames(), nf = sim_.frames().size();
+    h5_->append(std::span(sim_.frames()).subspan(from), flows(from, nf));
+    const bool has_flow = flow_ && nf > 0;
+    h5_->finish(scene_, sim_, has_flow ? &flows(nf - 1, nf)[0] : nullptr);
     h5_.reset();
     written.push_back(dir_ / "results.h5");
   }
@@ -118,8 +153,9 @@ std::vector<fs::path> RunFileWriter::finish() {
 }
 
 std::vector<fs::path> write_run_files(const fs::path& dir, const scene::Scene& scene,
-                                      const coupling::OneWaySimulation& sim) {
-  RunFileWriter w(dir, scene, sim);
+                                      const coupling::OneWaySimulation& sim,
+                                      const std::vector<fluid::FlowSnapshot>* flow) {
+  RunFileWriter w(dir, scene, sim, RunFileWriter::Start::fresh, flow);
   return w.finish();
 }
 

@@ -15,6 +15,7 @@
 
 #include "io/hdf5_files.hpp"
 #include "io/vtk_files.hpp"
+#include "io_test_flow.hpp"
 #include "io_test_run.hpp"
 
 namespace fs = std::filesystem;
@@ -262,8 +263,9 @@ TEST(Hdf5History, AppendingInPiecesEqualsTheFrames) {
   fs::remove_all(r.dir);
 }
 
-/// Dataset and attribute paths documented in docs/outputs.md: table rows "| `/path` | ...".
-std::set<std::string> documented_paths() {
+/// Dataset and attribute paths documented in docs/outputs.md: table rows "| `/path` | ...";
+/// the /flow group (two-way runs only) when with_flow.
+std::set<std::string> documented_paths(bool with_flow = false) {
   std::ifstream f(RIPRAP_SOURCE_DIR "/docs/outputs.md");
   EXPECT_TRUE(f) << "docs/outputs.md";
   std::set<std::string> out;
@@ -271,7 +273,8 @@ std::set<std::string> documented_paths() {
   std::string line;
   std::smatch m;
   while (std::getline(f, line))
-    if (std::regex_search(line, m, row)) out.insert(m[1]);
+    if (std::regex_search(line, m, row) && (with_flow || m[1].str().rfind("/flow", 0) != 0))
+      out.insert(m[1]);
   return out;
 }
 
@@ -325,6 +328,20 @@ TEST_F(Hdf5Files, H5dumpListsExactlyTheDocumentedLayout) {
   ASSERT_GE(documented.size(), 30u) << "docs/outputs.md lost its layout tables";
   for (const auto& p : documented) EXPECT_TRUE(listed.count(p)) << p << " documented, not in file";
   for (const auto& p : listed) EXPECT_TRUE(documented.count(p)) << p << " in file, not documented";
+}
+
+TEST(Hdf5FlowFiles, H5dumpListsExactlyTheDocumentedLayoutOfATwoWayRun) {
+  if (std::system("command -v h5dump >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "h5dump not found (apt-get install hdf5-tools); layout not checked with it";
+  const io_test::FlowRun r = io_test::make_flow_run("h5flow");
+  bool ran = false;
+  const auto listed = h5dump_paths(r.run.dir / "results.h5", &ran);
+  ASSERT_TRUE(ran) << "h5dump -H failed";
+  const auto documented = documented_paths(true);
+  ASSERT_GE(documented.size(), 40u) << "docs/outputs.md lost its /flow table";
+  for (const auto& p : documented) EXPECT_TRUE(listed.count(p)) << p << " documented, not in file";
+  for (const auto& p : listed) EXPECT_TRUE(documented.count(p)) << p << " in file, not documented";
+  fs::remove_all(r.run.dir);
 }
 
 }  // namespace
