@@ -7,15 +7,11 @@
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
-#include <vtkColorLegend.h>
-#include <vtkColorTransferFunction.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
 #include <vtkDoubleArray.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPen.h>
-#include <vtkPlotHistogram2D.h>
 #include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
 #include <vtkTable.h>
@@ -24,6 +20,7 @@
 
 #include "render/chart_style.hpp"
 #include "render/figures.hpp"
+#include "render/flow_field.hpp"
 #include "render/offscreen.hpp"
 #include "render/plot_util.hpp"
 
@@ -89,6 +86,11 @@ void place_legend(vtkChartXY* chart, int width, int height) {
 
 }  // namespace
 
+const FlowSlice* grid_side_slice(const RunData& r, std::size_t frame) {
+  if (!r.flow || frame >= r.flow->side.size() || r.flow->side[frame].speed.empty()) return nullptr;
+  return &r.flow->side[frame];
+}
+
 void side_view(const RunData& r, std::size_t frame, const std::filesystem::path& png,
                const FigureOptions& o) {
   const History& h = r.history.value();
@@ -103,53 +105,43 @@ void side_view(const RunData& r, std::size_t frame, const std::filesystem::path&
   Canvas canvas(width, height);
   vtkNew<vtkChartXY> chart;
   canvas.context_view()->GetScene()->AddItem(chart);
+  const bool on_grid = o.flow_background && grid_side_slice(r, frame) != nullptr;
   style_chart(chart,
-              fmt::format("Side view at t = {:.2f} s: stones by diameter over the current{}", t,
+              fmt::format("Side view at t = {:.2f} s: stones by diameter over the {}{}", t,
+                          on_grid ? "grid flow" : "current",
                           ve > 1.0 ? fmt::format(" (vertical scale ×{:g})", ve) : ""),
               "x (downstream) [m]", "z (above bed) [m]");
   set_true_scale(chart, width, height, r.x0, r.x1, 0.0, ve * ztop, kViewMargins);
   chart->GetAxis(vtkAxis::LEFT)->SetRange(0.0, ztop);  // exaggerated: same rectangle, z range
 
-  if (o.flow_background && r.depth > 0.0 && r.profile_z.size() >= 2) {
+  // Colour bar below the legend (class entries + surface + not released), above the margin.
+  const float legend_h = 19.0f * static_cast<float>(r.classes.size() + 2) + 24.0f;
+  const float bar_top = static_cast<float>(height - kViewMargins[3]) - legend_h - 30.0f;
+  const float bar_bottom = static_cast<float>(kViewMargins[1]);
+  const float bar_x = static_cast<float>(width - kViewMargins[2] + 22);
+  const float bar_h = std::clamp(bar_top - bar_bottom, 60.0f, 220.0f);
+  const FlowSlice* grid = grid_side_slice(r, frame);
+  if (o.flow_background && grid != nullptr) {
+    // The grid flow of a two-way run: |u| on the vertical plane through the stones (the
+    // study's figure 3), one colour scale for every frame of the run.
+    add_speed_field(chart, *grid, max_speed(r.flow->side),
+                    fmt::format("flow speed |u| at y = {:.2f} m, m/s", grid->position), bar_x,
+                    bar_bottom, 18.0f, bar_h);
+  } else if (o.flow_background && r.depth > 0.0 && r.profile_z.size() >= 2) {
     // |u|(z) of the prescribed current (uniform in x) as an image of 2 x nz cells covering the
     // water exactly; cell values interpolated from the profile samples at the cell centres.
-    constexpr int nz = 90;
-    const double dz = r.depth / nz;
-    vtkNew<vtkImageData> img;
-    img->SetDimensions(2, nz, 1);
-    img->SetOrigin(r.x0, 0.0, 0.0);  // the plot draws cell (i, k) over origin + [i, i+1] x spacing
-    img->SetSpacing(0.5 * lx, dz, 1.0);
-    img->AllocateScalars(VTK_DOUBLE, 1);
-    double umax = 0.0;
-    for (int k = 0; k < nz; ++k) {
-      const double u = std::abs(interpolate(r.profile_z, r.profile_u, (k + 0.5) * dz));
-      umax = std::max(umax, u);
-      for (int i = 0; i < 2; ++i) img->SetScalarComponentFromDouble(i, k, 0, 0, u);
+    FlowSlice prof;
+    prof.na = 2;
+    prof.nb = 90;
+    prof.a0 = r.x0;
+    prof.da = 0.5 * lx;
+    prof.db = r.depth / prof.nb;
+    for (int k = 0; k < prof.nb; ++k) {
+      const double u = std::abs(interpolate(r.profile_z, r.profile_u, (k + 0.5) * prof.db));
+      prof.speed.insert(prof.speed.end(), {u, u});
     }
-    umax = std::max(umax, 1e-3);
-    vtkNew<vtkColorTransferFunction> ctf;
-    for (int k = 0; k <= 8; ++k) {
-      const Rgb c = flow_colour(k / 8.0);
-      ctf->AddRGBPoint(umax * k / 8.0, c[0], c[1], c[2]);
-    }
-    vtkNew<vtkPlotHistogram2D> field;
-    field->SetInputData(img);
-    field->SetTransferFunction(ctf);
-    chart->AddPlot(field);
-    vtkNew<vtkColorLegend> bar;
-    bar->SetTransferFunction(ctf);
-    bar->SetTitle("current speed |u|, m/s");
-    style_text(bar->GetLabelProperties(), 12);
-    bar->SetOrientation(vtkColorLegend::VERTICAL);
-    bar->SetDrawBorder(true);
-    // below the legend (class entries + surface + not released), above the bottom margin
-    const float legend_h = 19.0f * static_cast<float>(r.classes.size() + 2) + 24.0f;
-    const float top = static_cast<float>(height - kViewMargins[3]) - legend_h - 30.0f;
-    const float bottom = static_cast<float>(kViewMargins[1]);
-    bar->SetPosition(vtkRectf(static_cast<float>(width - kViewMargins[2] + 22), bottom, 18.0f,
-                              std::clamp(top - bottom, 60.0f, 220.0f)));
-    chart->AddItem(bar);
-    bar->Update();  // builds the colour strip; painting without it dereferences a null image
+    add_speed_field(chart, prof, max_speed({prof}), "current speed |u|, m/s", bar_x, bar_bottom,
+                    18.0f, bar_h);
   }
   if (r.depth > 0.0) {
     add_line(chart, {r.x0, r.x1}, {r.depth, r.depth}, {0.13, 0.4, 0.75}, 2.0f, "water surface");
@@ -266,6 +258,58 @@ void landing_map(const RunData& r, const std::filesystem::path& png, const Figur
   }
   add_points(chart, {r.release_position[0]}, {r.release_position[1]}, {0.0, 0.0, 0.0}, 14.0f,
              "release point", vtkPlotPoints::CROSS);
+  place_legend(chart, width, height);
+  canvas.write_png(png);
+}
+
+}  // namespace riprap::render
+
+namespace riprap::render {
+
+void flow_plan(const RunData& r, std::size_t frame, const std::filesystem::path& png,
+               const FigureOptions& o) {
+  const History& h = r.history.value();
+  const FlowHistory& fh = r.flow.value();
+  const FlowSlice& s = fh.plan.at(frame);
+  const double t = h.time.at(frame);
+  double x0 = std::min(r.x0, s.a0), x1 = std::max(r.x1, s.a0 + s.na * s.da);
+  double y0 = std::min(r.y0, s.b0), y1 = std::max(r.y1, s.b0 + s.nb * s.db);
+  const double min_ly = kMinPlotHeight / pixels_per_metre(o.width, x1 - x0);
+  if (y1 - y0 < min_ly) {  // a narrow strip: show more across, keep the true scale
+    const double grow = 0.5 * (min_ly - (y1 - y0));
+    y0 -= grow;
+    y1 += grow;
+  }
+  const int width = o.width, height = true_scale_height(width, x1 - x0, y1 - y0);
+  const double scale = pixels_per_metre(width, x1 - x0);
+  Canvas canvas(width, height);
+  vtkNew<vtkChartXY> chart;
+  canvas.context_view()->GetScene()->AddItem(chart);
+  style_chart(chart,
+              fmt::format("Flow near the bed (z = {:.2f} m) at t = {:.2f} s, stones in plan",
+                          s.position, t),
+              "x (downstream) [m]", "y (across) [m]");
+  set_true_scale(chart, width, height, x0, x1, y0, y1, kViewMargins);
+  const float legend_h = 19.0f * static_cast<float>(r.classes.size()) + 24.0f;
+  const float top = static_cast<float>(height - kViewMargins[3]) - legend_h - 30.0f;
+  const float bottom = static_cast<float>(kViewMargins[1]);
+  add_speed_field(chart, s, max_speed(fh.plan),
+                  fmt::format("flow speed |u| at z = {:.2f} m, m/s", s.position),
+                  static_cast<float>(width - kViewMargins[2] + 22), bottom, 18.0f,
+                  std::clamp(top - bottom, 60.0f, 220.0f));
+  // Stones in the water or on the bed at that time, by class, true size.
+  for (std::size_t c = 0; c < r.classes.size(); ++c) {
+    std::vector<double> xs, ys;
+    for (std::size_t i = 0; i < r.stones.size(); ++i) {
+      const std::uint8_t st = h.status_at(frame, i);
+      if (r.stones[i].cls != r.classes[c].cls || (st != 1 && st != 2)) continue;
+      const P3 p = h.at(frame, i);
+      xs.push_back(p[0]);
+      ys.push_back(p[1]);
+    }
+    add_points(chart, xs, ys, class_colour(static_cast<int>(c), static_cast<int>(r.classes.size())),
+               marker_pixels(r.classes[c].diameter, scale), class_label(r.classes[c]));
+  }
   place_legend(chart, width, height);
   canvas.write_png(png);
 }

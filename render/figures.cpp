@@ -33,14 +33,36 @@ std::vector<Figure> render_run_figures(const RunData& r, const std::filesystem::
   std::vector<Figure> out;
   const bool flow = o.flow_background && r.depth > 0.0;
   int k = 0;
-  for (std::size_t f : side_view_frames(r)) {
+  const auto frames = side_view_frames(r);
+  for (std::size_t f : frames) {
+    const FlowSlice* grid = o.flow_background ? grid_side_slice(r, f) : nullptr;
+    const std::string behind =
+        grid ? fmt::format(
+                   "behind them the flow speed |u| of the grid (two-way coupling) on the "
+                   "vertical plane y = {:.2f} m through the stones' mean position, "
+                   "cell by cell, one colour scale for all side views.",
+                   grid->position)
+        : flow ? std::string(
+                     "behind them the speed of the prescribed current profile (no grid "
+                     "ran).")
+               : std::string("no current drawn.");
     Figure fig{fmt::format("side_view_{}", ++k), fmt::format("side_view_{}.png", k),
                fmt::format("Side view at t = {:.2f} s", r.history->time[f]),
-               std::string("Stones (true size, coloured by size class) seen across the current; ") +
-                   (flow ? "behind them the speed of the prescribed current profile (no grid ran)."
-                         : "no current drawn.") +
+               "Stones (true size, coloured by size class) seen across the current; " + behind +
                    " Grey: stones not released yet, at their release points."};
     side_view(r, f, folder / fig.file, o);
+    out.push_back(fig);
+  }
+  if (r.flow && !frames.empty() && frames[frames.size() / 2] < r.flow->plan.size()) {
+    const std::size_t f = frames[frames.size() / 2];
+    Figure fig{"flow_plan", "flow_plan.png",
+               fmt::format("Flow near the bed at t = {:.2f} s", r.history->time[f]),
+               fmt::format("Flow speed |u| of the grid (two-way coupling) through the centres of "
+                           "the lowest cell layer, z = {:.2f} m above the bed, in plan, with the "
+                           "stones in the water or on the bed at that time (true size, by "
+                           "class); one colour scale for the whole run.",
+                           r.flow->plan[f].position)};
+    flow_plan(r, f, folder / fig.file, o);
     out.push_back(fig);
   }
   Figure map{"landing_map", "landing_map.png", "Landing map",

@@ -1,7 +1,11 @@
 #pragma once
 // The report's figures (PNG), each with title, axes with units and a legend or colour bar,
 // drawn off-screen (offscreen.hpp) from a run read back from its folder (run_data.hpp):
-//   side_view       x-z at time t: stones by diameter over the current speed (study fig. 3)
+//   side_view       x-z at time t: stones by diameter over the flow speed (study fig. 3): the
+//                   grid's |u| on the vertical plane through the stones (two-way runs), else
+//                   the prescribed current profile
+//   flow_plan       two-way runs: plan x-y of the grid's |u| through the lowest cell layer, with
+//                   the stones in the water and on the bed at that time
 //   landing_map     plan x-y: landed stones by class, release point and vessel track, design
 //                   area, per-class centroid and 1-sigma spread ellipse (study fig. 4); with
 //                   final_positions: where they came to rest (they roll on after landing)
@@ -36,7 +40,11 @@ struct Figure {
 
 void side_view(const RunData& r, std::size_t frame, const std::filesystem::path& png,
                const FigureOptions& o = {});
+void flow_plan(const RunData& r, std::size_t frame, const std::filesystem::path& png,
+               const FigureOptions& o = {});
 void landing_map(const RunData& r, const std::filesystem::path& png, const FigureOptions& o = {});
+/// The grid slice the side view at `frame` draws (null: no grid flow, the profile is drawn).
+const FlowSlice* grid_side_slice(const RunData& r, std::size_t frame);
 void drift_time(const RunData& r, const std::filesystem::path& png, const FigureOptions& o = {});
 void drift_histogram(const RunData& r, const std::filesystem::path& png,
                      const FigureOptions& o = {});

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace riprap::render {
 
@@ -67,6 +68,61 @@ History read_history(const std::filesystem::path& file, std::size_t n) {
   }
   h.stones = n;
   return h;
+}
+
+template <class T>
+std::vector<T> read_attribute(hid_t file, const char* obj, const char* name, hid_t type,
+                              std::size_t n, const std::filesystem::path& fname) {
+  std::vector<T> v(n);
+  H5Handle a{H5Aopen_by_name(file, obj, name, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  if (a.id < 0 || H5Aread(a.id, type, v.data()) < 0)
+    throw std::runtime_error(fname.string() + ": cannot read attribute " + name + " of " + obj);
+  return v;
+}
+
+// |u| of the plane group `group` ([nf, nb, na, 3] velocity) as slices.
+std::vector<FlowSlice> read_slices(hid_t f, const std::string& group, double a0, double b0,
+                                   double da, double db, const std::vector<double>& position,
+                                   const std::filesystem::path& file) {
+  std::vector<hsize_t> dims;
+  const auto v =
+      read_dataset<double>(f, (group + "/velocity").c_str(), H5T_NATIVE_DOUBLE, dims, file);
+  if (dims.size() != 4 || dims[3] != 3 || dims[0] != position.size())
+    throw std::runtime_error(file.string() + ": " + group + "/velocity has an unexpected shape");
+  std::vector<FlowSlice> out(dims[0]);
+  const std::size_t per = std::size_t(dims[1] * dims[2]);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    FlowSlice& s = out[k];
+    s.a0 = a0, s.b0 = b0, s.da = da, s.db = db;
+    s.na = int(dims[2]), s.nb = int(dims[1]);
+    s.position = position[k];
+    s.speed.resize(per);
+    for (std::size_t q = 0; q < per; ++q) {
+      const double* u = &v[3 * (k * per + q)];
+      s.speed[q] = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    }
+  }
+  return out;
+}
+
+std::optional<FlowHistory> read_flow(const std::filesystem::path& file, std::size_t nf) {
+  H5Handle f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (f.id < 0) throw std::runtime_error(file.string() + ": not a readable HDF5 file");
+  if (H5Lexists(f.id, "flow", H5P_DEFAULT) <= 0) return std::nullopt;
+  const auto o = read_attribute<double>(f.id, "/flow", "origin", H5T_NATIVE_DOUBLE, 3, file);
+  const auto h = read_attribute<double>(f.id, "/flow", "spacing", H5T_NATIVE_DOUBLE, 3, file);
+  FlowHistory fh;
+  std::vector<hsize_t> dims;
+  fh.time = read_dataset<double>(f.id, "/flow/time", H5T_NATIVE_DOUBLE, dims, file);
+  if (fh.time.size() != nf)
+    throw std::runtime_error(file.string() + ": /flow/time does not match /history/time");
+  const auto y = read_dataset<double>(f.id, "/flow/stone_plane/y", H5T_NATIVE_DOUBLE, dims, file);
+  const double z =
+      read_attribute<double>(f.id, "/flow/near_bed", "z", H5T_NATIVE_DOUBLE, 1, file)[0];
+  fh.side = read_slices(f.id, "/flow/stone_plane", o[0], o[2], h[0], h[2], y, file);
+  fh.plan =
+      read_slices(f.id, "/flow/near_bed", o[0], o[1], h[0], h[1], std::vector<double>(nf, z), file);
+  return fh;
 }
 
 }  // namespace
@@ -143,6 +199,7 @@ RunData load_run(const std::filesystem::path& dir, Json summary) {
   const auto h5 = dir / "results.h5";
   if (std::filesystem::exists(h5)) {
     r.history = read_history(h5, r.stones.size());
+    r.flow = read_flow(h5, r.history->frames());
   } else {
     r.history_note =
         "results.h5 not in the run folder (output.hdf5 off or the run failed): "

@@ -47,6 +47,22 @@ struct History {
   std::uint8_t status_at(std::size_t f, std::size_t i) const { return status[f * stones + i]; }
 };
 
+/// Flow speed on a plane of grid cells (results.h5 /flow, two-way runs): cell (a, b) covers
+/// [a0 + a da, a0 + (a+1) da] x [b0 + b db, b0 + (b+1) db]; a is x, b is z (side) or y (plan).
+struct FlowSlice {
+  double a0 = 0.0, b0 = 0.0, da = 1.0, db = 1.0;  ///< [m]
+  int na = 0, nb = 0;
+  double position = 0.0;      ///< y of a side slice, z of a plan slice [m]
+  std::vector<double> speed;  ///< |u| [m/s], index a + na * b
+};
+
+/// The grid flow of a two-way run at every frame (same frames as the History).
+struct FlowHistory {
+  std::vector<double> time;
+  std::vector<FlowSlice> side;  ///< x-z through the stones' mean y (/flow/stone_plane)
+  std::vector<FlowSlice> plan;  ///< x-y through the lowest cell layer (/flow/near_bed)
+};
+
 struct RunData {
   std::filesystem::path dir;
   nlohmann::ordered_json summary;
@@ -62,11 +78,12 @@ struct RunData {
   std::vector<std::array<double, 2>> design_area;  ///< polygon (x, y); empty when none
   double design_thickness = 0.0;                   ///< design layer [m]; 0 when none
   std::optional<History> history;
-  std::string history_note;  ///< why there is no history, when there is none
+  std::optional<FlowHistory> flow;  ///< two-way runs: the grid flow the side views draw
+  std::string history_note;         ///< why there is no history, when there is none
 };
 
-/// Reads DIR/summary.json and, when present, DIR/results.h5. Throws std::runtime_error naming
-/// the file and what is wrong with it.
+/// Reads DIR/summary.json and, when present, DIR/results.h5 (its /flow group too). Throws
+/// std::runtime_error naming the file and what is wrong with it.
 RunData load_run(const std::filesystem::path& dir);
 /// The same from a summary already in memory (the run command, before summary.json is written)
 /// and the results.h5 in DIR, when present.

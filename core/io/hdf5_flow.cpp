@@ -1,6 +1,7 @@
 #include "io/hdf5_flow.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -115,7 +116,9 @@ void FlowHistoryWriter::append(std::span<const coupling::Frame> frames,
     if (!fluid::same_grid(s.grid, impl_->grid))
       throw std::logic_error("FlowHistoryWriter: the snapshot at t = " + std::to_string(s.time) +
                              " is on another grid than the first one");
-    if (s.time != frames[k].time)
+    // The fluid clock sums its own steps: allow it to differ from the frame time by rounding,
+    // not by a step (frames are milliseconds apart at least).
+    if (!(std::abs(s.time - frames[k].time) <= 1e-6))
       throw std::logic_error("FlowHistoryWriter: snapshot at t = " + std::to_string(s.time) +
                              " paired with the frame at t = " + std::to_string(frames[k].time));
     append_rows(impl_->time, H5T_NATIVE_DOUBLE, 1, &s.time, "/flow/time");

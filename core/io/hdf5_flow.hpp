@@ -1,7 +1,7 @@
 #pragma once
 // The /flow group of results.h5 (two-way runs only; docs/outputs.md "results.h5"):
 //   /flow             attributes origin [3] m, spacing [3] m, cells [3] (nx, ny, nz)
-//   /flow/time        [nf] s, the stone frames' times
+//   /flow/time        [nf] s, the snapshots' times (the stone frames' times, within 1 us)
 //   /flow/<plane>/    velocity [nf, nb, nx, 3] m/s, pressure [nf, nb, nx] Pa, fluid_fraction
 //                     [nf, nb, nx], solid_velocity [nf, nb, nx, 3] m/s, per frame, for
 //       mid_depth     z = middle of the water column (nb = ny), attribute z
@@ -31,7 +31,8 @@ class FlowHistoryWriter {
   FlowHistoryWriter& operator=(const FlowHistoryWriter&) = delete;
 
   /// Appends one row per snapshot; frames[k] (the stone frame of flows[k]) places the stone
-  /// plane. Throws std::logic_error if the counts, the times or the grid do not match.
+  /// plane. Throws std::logic_error if the counts or the grid do not match, or a snapshot's time
+  /// differs from its frame's by more than 1 us.
   void append(std::span<const coupling::Frame> frames, std::span<const fluid::FlowSnapshot> flows);
   std::size_t frames() const { return nf_; }
   /// Writes /flow/last from the last snapshot appended (call once, at the end).

@@ -5,7 +5,8 @@
 #   RIPRAP_UPDATE_REFERENCE=1 ctest --test-dir build -L images
 riprap_add_test(test_images images
   SOURCES snapshot_test.cpp synthetic_run.cpp image_compare.cpp report_browser_test.cpp
-  LIBS riprap_report riprap_render)
+          flow_report_test.cpp
+  LIBS riprap_report riprap_render riprap_io_files riprap_scene)
 target_compile_definitions(test_images PRIVATE
   RIPRAP_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   RIPRAP_ARTIFACT_DIR="${PROJECT_BINARY_DIR}/test-artifacts")

@@ -105,6 +105,38 @@ TEST(Figures, SideViewMatchesReference) {
   expect_matches_reference(
       "side_view", [](const fs::path& p) { render::side_view(test::synthetic_run(), 10, p); });
 }
+// Two-way runs: the side view draws the grid's |u| on the plane through the stones, and a plan
+// view shows the flow near the bed.
+static test::SyntheticOptions with_grid() {
+  test::SyntheticOptions o;
+  o.grid_flow = true;
+  return o;
+}
+TEST(Figures, SideViewOverTheGridFlowMatchesReference) {
+  expect_matches_reference("side_view_grid", [](const fs::path& p) {
+    render::side_view(test::synthetic_run(with_grid()), 10, p);
+  });
+}
+TEST(Figures, FlowPlanMatchesReference) {
+  expect_matches_reference("flow_plan", [](const fs::path& p) {
+    render::flow_plan(test::synthetic_run(with_grid()), 16, p);
+  });
+}
+TEST(Figures, GridFlowIsListedWithItsPlaneWhenTheRunHasOne) {
+  const fs::path dir = artifacts() / "grid_run";
+  const auto figs = render::render_run_figures(test::synthetic_run(with_grid()), dir);
+  bool plan = false;
+  for (const auto& f : figs) {
+    if (f.key.rfind("side_view", 0) == 0) {
+      EXPECT_NE(f.caption.find("of the grid"), std::string::npos) << f.caption;
+    }
+    plan = plan || f.key == "flow_plan";
+  }
+  EXPECT_TRUE(plan);
+  for (const auto& f : render::render_run_figures(test::synthetic_run(), artifacts() / "no_grid"))
+    EXPECT_NE(f.key, "flow_plan") << "a one-way run has no grid to draw";
+}
+
 TEST(Figures, LandingMapMatchesReference) {
   expect_matches_reference(
       "landing_map", [](const fs::path& p) { render::landing_map(test::synthetic_run(), p); });
@@ -157,6 +189,16 @@ TEST(Figures, EachOptionChangesTheImage) {
   expect_differ(
       "side_view_time", [&](const fs::path& p) { render::side_view(r, 6, p); },
       [&](const fs::path& p) { render::side_view(r, 12, p); });
+  const auto grid = test::synthetic_run(with_grid());
+  expect_differ(
+      "grid_flow", [&](const fs::path& p) { render::side_view(r, 10, p); },
+      [&](const fs::path& p) { render::side_view(grid, 10, p); });
+  expect_differ(
+      "grid_flow_off", [&](const fs::path& p) { render::side_view(grid, 10, p); },
+      [&](const fs::path& p) { render::side_view(grid, 10, p, off); });
+  expect_differ(
+      "flow_plan_time", [&](const fs::path& p) { render::flow_plan(grid, 8, p); },
+      [&](const fs::path& p) { render::flow_plan(grid, 16, p); });
   render::FigureOptions no_design;
   no_design.design_area = false;
   expect_differ(

@@ -4,6 +4,51 @@
 
 namespace riprap::test {
 
+namespace {
+
+double u_log(double z) {
+  return 0.1 / 0.41 * std::log(std::max(30.0 * z / 0.1, 1.0));
+}
+
+render::FlowHistory synthetic_flow(const render::RunData& r) {
+  const render::History& h = *r.history;
+  render::FlowHistory fh;
+  fh.time = h.time;
+  for (std::size_t f = 0; f < h.frames(); ++f) {
+    // The cloud: mean position of the stones in flight and in the water.
+    double cx = 0.0, cy = 0.0, cz = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < h.stones; ++i) {
+      const render::P3 p = h.at(f, i);
+      if (h.status_at(f, i) != 1 || p[2] > r.depth) continue;
+      cx += p[0], cy += p[1], cz += p[2], ++n;
+    }
+    if (n > 0) cx /= n, cy /= n, cz /= n;
+    render::FlowSlice side{r.x0, 0.0, 0.5, 0.5, 60, 24, n > 0 ? cy : 0.0, {}};
+    for (int b = 0; b < side.nb; ++b)
+      for (int a = 0; a < side.na; ++a) {
+        const double x = side.a0 + (a + 0.5) * side.da, z = (b + 0.5) * side.db;
+        const double g =
+            n > 0 ? std::exp(-((x - cx) * (x - cx) + (z - cz) * (z - cz)) / (2 * 1.5 * 1.5)) : 0.0;
+        side.speed.push_back(std::hypot(u_log(z) * (1.0 - 0.5 * g), 1.2 * g));
+      }
+    render::FlowSlice plan{r.x0, r.y0, 0.5, 0.5, 60, 24, 0.25, {}};
+    const double near = n > 0 ? std::exp(-cz / 3.0) : 0.0;  // the cloud reaches the bed
+    for (int b = 0; b < plan.nb; ++b)
+      for (int a = 0; a < plan.na; ++a) {
+        const double x = plan.a0 + (a + 0.5) * plan.da, y = plan.b0 + (b + 0.5) * plan.db;
+        const double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+        // radial outflow: zero at the impact point, strongest on a ring of 2 m
+        plan.speed.push_back(u_log(0.25) + 0.9 * near * (r2 / 4.0) * std::exp(1.0 - r2 / 4.0));
+      }
+    fh.side.push_back(std::move(side));
+    fh.plan.push_back(std::move(plan));
+  }
+  return fh;
+}
+
+}  // namespace
+
 render::RunData synthetic_run(const SyntheticOptions& o) {
   render::RunData r;
   r.name = "synthetic";
@@ -85,6 +130,7 @@ render::RunData synthetic_run(const SyntheticOptions& o) {
     }
   }
   r.history = h;
+  if (o.grid_flow) r.flow = synthetic_flow(r);
   return r;
 }
 
