@@ -29,7 +29,7 @@ TEST(FlowReport, LoadRunReadsTheGridFlowSlicesOfResultsH5) {
     const render::FlowSlice& side = r.flow->side[k];
     const render::FlowSlice& plan = r.flow->plan[k];
     EXPECT_EQ(r.flow->time[k], frames[k].time);
-    EXPECT_EQ(side.position, io::stone_plane_y(frames[k], g));
+    EXPECT_NEAR(side.position, io::stone_plane_y(frames[k], g), 1e-12);  // after clamping
     EXPECT_EQ(plan.position, g.origin.z() + 0.5 * g.h[2]);
     EXPECT_EQ(side.a0, g.origin.x());
     EXPECT_EQ(side.b0, g.origin.z());
