@@ -1,6 +1,6 @@
 # Coupling: drag laws, fluid forces on stones, the run loop. The only library that sees both the
 # DEM and the fluid side (STYLE.md section 1).
 add_library(riprap_coupling STATIC drag_laws.cpp one_way.cpp simulation.cpp contact_run.cpp
-                                   fidelity.cpp)
+                                   fidelity.cpp solid_map.cpp)
 target_link_libraries(riprap_coupling PUBLIC riprap_dem riprap_fluid OpenMP::OpenMP_CXX fmt::fmt
                       PRIVATE riprap_warnings)

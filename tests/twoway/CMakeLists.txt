@@ -1,0 +1,3 @@
+riprap_add_test(test_twoway twoway
+  SOURCES test_solid_map.cpp
+  LIBS riprap_coupling)
