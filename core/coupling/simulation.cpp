@@ -9,7 +9,8 @@
 namespace riprap::coupling {
 
 OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones,
-                                   RunControls controls, ContactSetup contacts)
+                                   RunControls controls, ContactSetup contacts,
+                                   const TwoWaySetup& two_way)
     : model_(std::move(model)), controls_(controls) {
   p_.reserve(stones.size());
   tracks_.resize(stones.size());
@@ -43,6 +44,10 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
   // that could never end (a guard, not a physics limit).
   time_cap_ = last_release + 20.0 * slowest_fall + 60.0;
   if (!controls_.auto_end) expected_end_ = controls_.end_time;
+  if (two_way.enabled) {  // the coupled loop moves the stones with the DEM
+    contacts.enabled = true;
+    two_way_ = std::make_shared<TwoWayCoupler>(two_way, model_);
+  }
   if (contacts.enabled) prepare_contacts(contacts);
   record_frame();
 }
@@ -68,7 +73,9 @@ void OneWaySimulation::advance_frame() {
   if (finished_) return;
   double t1 = t_ + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
-  if (contacts()) {
+  if (two_way_) {
+    advance_two_way(t1);
+  } else if (contacts()) {
     advance_with_contacts(t1);
   } else {
     advance_point_particles(t1);
@@ -140,6 +147,11 @@ void OneWaySimulation::record_frame() {
                                      : Vec3::Zero());
   }
   f.contact_force = contacts() ? dem_state_.force : std::vector<Vec3>(tracks_.size(), Vec3::Zero());
+  if (two_way_) {  // the grid's force on the stones, and the flow at this frame's time
+    if (two_way_->stone_fluid_force().size() == tracks_.size())
+      f.fluid_force = two_way_->stone_fluid_force();
+    two_way_->record_flow_frame();
+  }
   frames_.push_back(std::move(f));
 }
 
@@ -242,6 +254,8 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
 }
 
 void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
+  if (two_way_)  // the solver's fields are not in the checkpoint yet (two_way.hpp)
+    throw CheckpointError("checkpoint: resuming a two-way coupled run is not available yet");
   ar.begin("coupling::OneWaySimulation", 1);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");

@@ -11,11 +11,13 @@
 //    pile up on the bed. A stone released above the water falls ballistically (air drag
 //    neglected) to its exact water-entry point before it joins the DEM.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "coupling/one_way.hpp"
+#include "coupling/two_way.hpp"
 #include "dem/dem_model.hpp"
 #include "dem/particles.hpp"
 
@@ -79,8 +81,10 @@ void restore(ArchiveReader& ar, ContactTotals& c);
 
 class OneWaySimulation {
  public:
+  /// two_way.enabled: the grid fluid and the stones in one coupled loop (two_way.hpp); it runs
+  /// the DEM (contacts on) whatever `contacts` says.
   OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls,
-                   ContactSetup contacts = {});
+                   ContactSetup contacts = {}, const TwoWaySetup& two_way = {});
 
   bool finished() const { return finished_; }
   /// Advances to the next frame time (or to the end), records the frame.
@@ -99,6 +103,10 @@ class OneWaySimulation {
   const dem::Particles& particles() const { return p_; }
   const std::vector<StoneTrack>& tracks() const { return tracks_; }
   const std::vector<Frame>& frames() const { return frames_; }
+  /// Two-way coupling: the coupler (grid solver, totals) and the flow at each frame's time
+  /// (flow_frames()[k] belongs to frames()[k]); null / empty otherwise.
+  const TwoWayCoupler* two_way() const { return two_way_.get(); }
+  const std::vector<fluid::FlowSnapshot>& flow_frames() const;
   /// Still-water terminal speed of each stone under the model's drag law [m/s].
   const std::vector<double>& terminal_speeds() const { return w_s_; }
 
@@ -114,6 +122,7 @@ class OneWaySimulation {
  private:
   void advance_point_particles(double t1);
   void advance_with_contacts(double t1);  // contact_run.cpp
+  void advance_two_way(double t1);        // two_way_run.cpp
   void land_on_deposit(double t);
   /// Fluid load of stone i at state (x, v), time t, for the DEM (contact_run.cpp).
   dem::ParticleLoad stone_load(std::size_t i, const Vec3& x, const Vec3& v, double t) const;
@@ -138,6 +147,7 @@ class OneWaySimulation {
   std::vector<Vec3> join_x_, join_v_;
   std::vector<double> rest_speed_;  ///< below this a landed stone counts as at rest [m/s]
   ContactTotals totals_;
+  std::shared_ptr<TwoWayCoupler> two_way_;  ///< two-way coupling only
 };
 
 }  // namespace riprap::coupling

@@ -9,9 +9,9 @@
 //    not the cell (Keane et al. 2023: kernels that scale with d converge under grid refinement),
 //    integrated exactly over each cell (a product of three 1D erf differences, so a stone much
 //    smaller than a cell puts its volume into the cells its kernel overlaps, and one much larger
-//    spreads smoothly), cut symmetrically at 4 sigma, mirrored at the six faces of the box (the bed, the
-//    surface and the sides: the part of the kernel outside the water folds back in, as an image
-//    source), and each 1D factor renormalised to sum 1, so the weights of a stone sum to 1 to
+//    spreads smoothly), cut symmetrically at 4 sigma, mirrored at the six faces of the box (the
+//    bed, the surface and the sides: the part of the kernel outside the water folds back in, as an
+//    image source), and each 1D factor renormalised to sum 1, so the weights of a stone sum to 1 to
 //    round-off and solid volume is conserved exactly. Width: sigma = d keeps the self-induced
 //    (undisturbed-velocity) error of the sampled slip at C_D (d / sigma)^2 / 32 ~ 1.4 % for
 //    C_D = 0.44 (Oseen estimate, high Re_sigma; the research note's section 2.2 derivation after

@@ -51,12 +51,17 @@ inline KickCoeff kick_coeff(const Particles& p, const DemState& st, std::size_t 
   return {true, 1.0 - one_minus_phi, one_minus_phi, hh / me * g};
 }
 
-inline void half_kick(Particles& p, const DemState& st, std::size_t i, const Vec3& fc,
-                      const Vec3& tc, const ParticleLoad& l, const KickCoeff& k, double hh) {
+inline void half_kick(Particles& p, DemState& st, std::size_t i, const Vec3& fc, const Vec3& tc,
+                      const ParticleLoad& l, const KickCoeff& k, double hh) {
+  const Vec3 v0 = p.v[i];
   if (!k.drag) {
     p.v[i] += k.gain * (fc + l.force);
   } else {
     p.v[i] = k.decay * p.v[i] + k.relax * l.fluid_velocity + k.gain * (fc + l.force);
+  }
+  if (!st.load_impulse.empty()) {  // two-way coupling: what the load gave (DemState)
+    st.load_impulse[i] += p.mass[i] * (p.v[i] - v0) - hh * fc;
+    st.load_time[i] += hh;
   }
   p.omega[i] += (hh * st.inv_inertia[i]) * (tc + l.torque);
 }

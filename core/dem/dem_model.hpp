@@ -169,6 +169,12 @@ struct DemState {
   std::vector<std::uint8_t> sleeping;  ///< 1: at rest, frozen (v = w = 0), an obstacle for others
   std::vector<double> still_time;      ///< how long the rest criterion has held [s]
   std::vector<Vec3> sleep_load;        ///< load at zero velocity when it fell asleep [N]
+  // Load impulse (two-way coupling only: on when load_impulse has one slot per stone; the
+  // caller zeroes both at the start of each coupling step, so they are not checkpointed):
+  // sum over the half-kicks of m dv - (h/2) F_contact, i.e. what the load (gravity, fluid and the
+  // added-mass reaction) gave the stone, and the time it was integrated (not asleep) [s].
+  std::vector<Vec3> load_impulse;
+  std::vector<double> load_time;
   // Scratch (rebuilt every call; need not be saved):
   std::vector<std::uint32_t> members;   ///< scratch: awake indices in contact mode
   std::vector<std::uint32_t> list_set;  ///< scratch: members and sleepers (the pair list's)

@@ -1,0 +1,340 @@
+// The coupled step of two_way.hpp.
+#include "coupling/two_way.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+#include "coupling/events.hpp"
+#include "dem/advance.hpp"
+
+namespace riprap::coupling {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// R(Re_sigma) of the regularised Oseenlet (research note 2.2 table; -> 0.532 Re for Re << 1,
+// -> 1 for Re >> 1), interpolated in log Re.
+double oseen_factor(double re) {
+  static constexpr double kRe[] = {1.0, 3.0, 10.0, 30.0, 100.0, 1000.0};
+  static constexpr double kR[] = {0.36, 0.64, 0.86, 0.95, 0.98, 1.0};
+  if (!(re > 0.0)) return 0.0;
+  if (re <= 1.0) return std::min(0.36, 0.532 * re);
+  if (re >= 1000.0) return 1.0;
+  int k = 0;
+  while (re > kRe[k + 1]) ++k;
+  const double s = std::log(re / kRe[k]) / std::log(kRe[k + 1] / kRe[k]);
+  return kR[k] + s * (kR[k + 1] - kR[k]);
+}
+
+void add_stats(dem::AdvanceStats& sum, const dem::AdvanceStats& s) {
+  sum.contact_substeps += s.contact_substeps;
+  sum.free_substeps += s.free_substeps;
+  sum.particle_steps += s.particle_steps;
+  sum.load_evaluations += s.load_evaluations;
+  if (s.dt_max > 0.0) {
+    sum.dt_min = sum.dt_max > 0.0 ? std::min(sum.dt_min, s.dt_min) : s.dt_min;
+    sum.dt_max = std::max(sum.dt_max, s.dt_max);
+  }
+  sum.chunks += s.chunks;
+  sum.contact_mode = std::max(sum.contact_mode, s.contact_mode);
+  sum.free_mode = s.free_mode;
+  sum.max_contacts = std::max(sum.max_contacts, s.max_contacts);
+  sum.contacts = s.contacts;
+  sum.fallbacks += s.fallbacks;
+  sum.rebuilds += s.rebuilds;
+  sum.sleeps += s.sleeps;
+  sum.wakes += s.wakes;
+  sum.sleeping = s.sleeping;
+}
+
+}  // namespace
+
+TwoWayCoupler::TwoWayCoupler(const TwoWaySetup& setup, const OneWayModel& model) : setup_(setup) {
+  fluid::FluidSpec& fs = setup_.fluid;
+  fs.ddt_fluid_fraction = true;  // continuity with d(alpha_f)/dt (CFDEM useDDTvoidfraction)
+  solver_ = std::make_unique<fluid::FluidSolver>(fs);
+  const fluid::Grid& g = solver_->grid();
+  for (int a = 0; a < 3; ++a)
+    if (g.n[a] < 2)
+      throw InputError("/fluid/cell_size", std::to_string(fs.grid.cell_size),
+                       "at least 2 cells along every direction of the grid box");
+  load_params_.gravity = model.gravity;
+  load_params_.density = model.water.density;
+  load_params_.viscosity = model.water.viscosity;
+  load_params_.drag = model.drag;
+  load_params_.added_mass = model.added_mass;
+  load_params_.form = fs.model == fluid::CouplingModel::A ? LoadForm::model_a : LoadForm::model_b;
+  solver_->set_velocity([&](const Vec3& x) { return current_velocity(model, x, 0.0); });
+  const std::size_t nc = g.cell_count();
+  k_stone_.assign(nc, 0.0);
+  k_bed_.assign(nc, 0.0);
+  rest_.assign(nc, Vec3::Zero());
+  // Cells whose centre lies below the bed (a slope or a heightmap under the box) are solid.
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        const Vec3 c = g.cell_centre(i, j, k);
+        if (c.z() < model.bed.height(c.x(), c.y())) {
+          k_bed_[g.cell_index(i, j, k)] = setup_.bed_solid_k;
+          ++totals_.bed_solid_cells;
+        }
+      }
+  flow_.update(*solver_, 0.0);
+  t_ = 0.0;
+}
+
+void TwoWayCoupler::record_flow_frame() {
+  flow_frames_.push_back(fluid::snapshot(*solver_));
+}
+
+dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
+  dem::AdvanceStats sum;
+  const OneWayModel& m = *r.model;
+  dem::Particles& p = *r.p;
+  std::vector<StoneTrack>& tracks = *r.tracks;
+  const double eps = 1e-12 * std::max(1.0, t1);
+  while (t_ < t1 - eps) {
+    // Joins: a stone enters the DEM at its release under water or its exact water entry (it
+    // falls ballistically through the air, as in contact_run.cpp); the step is cut there.
+    double t_join = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      StoneTrack& tr = tracks[i];
+      if (tr.status == StoneStatus::pending && tr.release_time <= t_ + eps) {
+        tr.status = StoneStatus::moving;
+        tr.submerged = m.water.present && p.x[i].z() < m.water.depth;
+      }
+      const bool joined =
+          p.active[i] != 0 || tr.status == StoneStatus::exited || tr.status == StoneStatus::landed;
+      if (joined) continue;
+      if (tr.status == StoneStatus::moving && (*r.join_time)[i] <= t_ + eps) {
+        // placed on its ballistic path at the step boundary (exact in air)
+        const double s = t_ - (*r.join_time)[i];
+        p.x[i] = (*r.join_x)[i] + s * (*r.join_v)[i] + 0.5 * s * s * m.gravity;
+        p.v[i] = (*r.join_v)[i] + s * m.gravity;
+        p.active[i] = 1;
+        tr.entered = true;
+        tr.submerged = true;
+        tr.entry_time = (*r.join_time)[i];
+        tr.entry_point = (*r.join_x)[i];
+        tr.entry_velocity = (*r.join_v)[i];
+      } else {
+        t_join = std::min(t_join, std::max((*r.join_time)[i], tr.release_time));
+        if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
+          const double s = t_ - tr.release_time;
+          const Vec3 v0 = (*r.join_v)[i] - ((*r.join_time)[i] - tr.release_time) * m.gravity;
+          p.x[i] = tr.release_point + s * v0 + 0.5 * s * s * m.gravity;
+          p.v[i] = v0 + s * m.gravity;
+        }
+      }
+    }
+    double dt = std::min(solver_->next_dt(), t1 - t_);
+    if (t_join - t_ > 1e-4) dt = std::min(dt, t_join - t_);
+    coupled_step(r, dt, sum);
+    t_ += dt;
+    r.st->t = t_;
+    update_events(m.domain, p, *r.st, tracks, *r.rest_speed, t_);
+  }
+  return sum;
+}
+
+// One coupled step; the numbers are those of two_way.hpp.
+void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& sum) {
+  dem::Particles& p = *r.p;
+  const auto t0 = std::chrono::steady_clock::now();
+  // 1. solids to the grid, drag coefficients at the slip of the step start
+  map_solids(r);
+  // 2. fluid step with the implicit exchange and the explicit rest of the last step
+  set_fluid_sources(dt);
+  const fluid::StepStats fs = solver_->step(dt);
+  Vec3 explicit_part;
+  measured_exchange(dt, step_implicit_, explicit_part);
+  if (pending_) {  // the audit of the previous step is complete with this explicit part
+    audit_s_ = pending_s_;
+    audit_f_ = pending_i_ + explicit_part;
+    if (pending_scale_ > 0.0) {
+      totals_.audit_max =
+          std::max(totals_.audit_max, (audit_s_ + audit_f_).norm() / pending_scale_);
+      ++totals_.audited_steps;
+    }
+  }
+  flow_.update(*solver_, dt);
+  totals_.wall_fluid += seconds_since(t0);
+  ++totals_.fluid_steps;
+  totals_.dt_min = totals_.fluid_steps == 1 ? dt : std::min(totals_.dt_min, dt);
+  totals_.dt_max = std::max(totals_.dt_max, dt);
+  totals_.pressure_iterations += fs.pressure_iterations;
+  // 3. the flow at each stone, one sampling call; loads frozen over the step
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (row_[i] < 0) continue;
+    const std::size_t k = static_cast<std::size_t>(row_[i]);
+    FlowSample f = flow_.sample(map_, k);
+    f.velocity -= correction_[i];  // the undisturbed-velocity correction of step 1 (if on)
+    StoneLoad l = fluid_load(load_params_, 2.0 * p.radius[i], p.mass[i], f, p.v[i]);
+    l.load.drag_coeff = beta_[i];
+    load_[i] = l;
+    u_int_[i] = flow_.interior_velocity(map_, k);
+  }
+  // 4. DEM sub-steps over the fluid step, accumulating what the loads gave
+  const auto t1 = std::chrono::steady_clock::now();
+  dem::DemState& st = *r.st;
+  st.resize(p);
+  st.load_impulse.assign(p.size(), Vec3::Zero());
+  st.load_time.assign(p.size(), 0.0);
+  bool any_active = false;
+  for (std::size_t i = 0; i < p.size(); ++i) any_active |= p.active[i] != 0;
+  if (any_active) {
+    const Vec3 g = load_params_.gravity;
+    auto loads = [&](std::size_t i, const Vec3&, const Vec3&, double) {
+      if (row_[i] >= 0) return load_[i].load;
+      dem::ParticleLoad l;
+      l.force = p.mass[i] * g;
+      return l;
+    };
+    add_stats(sum, dem::advance(*r.dem, st, p, dt, loads));
+  } else {
+    st.t += dt;
+  }
+  totals_.wall_dem += seconds_since(t1);
+  // 5. what the stones received goes back to the fluid
+  exchange_bookkeeping(r, dt);
+  st.load_impulse.clear();
+  st.load_time.clear();
+}
+
+void TwoWayCoupler::map_solids(CoupledRun& r) {
+  const dem::Particles& p = *r.p;
+  const fluid::Grid& g = solver_->grid();
+  const std::size_t n = p.size();
+  map_.reset(g);
+  row_.assign(n, -1);
+  beta_.assign(n, 0.0);
+  load_.resize(n);
+  u_int_.assign(n, Vec3::Zero());
+  correction_.assign(n, Vec3::Zero());
+  force_.assign(n, Vec3::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.active[i] == 0) continue;
+    const double d = 2.0 * p.radius[i];
+    row_[i] = static_cast<std::int32_t>(map_.add(g, setup_.map, p.x[i], d, sphere_volume(d)));
+  }
+  map_.finish(g, setup_.map);
+  totals_.clamped_cell_steps += static_cast<std::int64_t>(map_.clamped_cells);
+  totals_.max_clamped_cells = std::max(totals_.max_clamped_cells, map_.clamped_cells);
+  totals_.clamped_volume_max = std::max(totals_.clamped_volume_max, map_.clamped_volume);
+  // drag coefficients at the slip of the step start (the flow of the last step at the stone)
+  std::fill(k_stone_.begin(), k_stone_.end(), 0.0);
+  const double rv = 1.0 / (load_params_.density * g.cell_volume());
+  double h2 = 0.0;
+  for (int a = 0; a < 3; ++a) h2 += g.h[a] * g.h[a] / 3.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (row_[i] < 0) continue;
+    const std::size_t k = static_cast<std::size_t>(row_[i]);
+    const double d = 2.0 * p.radius[i];
+    FlowSample f = flow_.sample(map_, k);
+    StoneLoad l = fluid_load(load_params_, d, p.mass[i], f, p.v[i]);
+    if (setup_.correction == SlipCorrection::oseen) {
+      // the stone's own disturbance, taken out along the slip (two_way.hpp, SlipCorrection)
+      const Vec3 ur = p.v[i] - f.velocity;
+      const double sr = ur.norm();
+      if (sr > 0.0) {
+        const double sigma = setup_.map.mode == MapMode::kernel ? setup_.map.kernel_width * d : 0.0;
+        const double s2 = sigma * sigma + h2 / 12.0;
+        const double re = sr * std::sqrt(s2) / load_params_.viscosity;
+        const double du = std::min(0.3 * sr, l.load.drag_coeff * oseen_factor(re) /
+                                                 (8.0 * kPi * load_params_.density * s2));
+        correction_[i] = du * ur / sr;
+        f.velocity -= correction_[i];
+        l = fluid_load(load_params_, d, p.mass[i], f, p.v[i]);
+      }
+    }
+    load_[i] = l;
+    beta_[i] = l.load.drag_coeff;
+    for (std::uint32_t e = map_.offset[k]; e < map_.offset[k + 1]; ++e)
+      k_stone_[map_.entry[e].cell] += map_.entry[e].w * beta_[i] * rv;
+  }
+}
+
+void TwoWayCoupler::set_fluid_sources(double dt) {
+  const fluid::Grid& g = solver_->grid();
+  fluid::CellSources& s = solver_->sources();
+  const double rv = 1.0 / (load_params_.density * g.cell_volume() * dt);
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        const std::size_t c = g.cell_index(i, j, k);
+        const std::array<int, 3> ijk{i, j, k};
+        s.alpha[c] = map_.alpha[c];
+        s.k_exchange[c] = k_stone_[c] + k_bed_[c];
+        s.u_solid[c] = Vec3::Zero();  // U_s enters through the explicit rest (exact split)
+        Vec3 f = -rv * rest_[c];
+        // A cell on the box boundary along a gives its face-average half to the boundary face,
+        // an identity row: the interior face takes all of it, so none is lost.
+        for (int a = 0; a < 3; ++a)
+          if (ijk[a] == 0 || ijk[a] + 1 == g.n[a]) f[a] *= 2.0;
+        s.body_force[c] = f;
+      }
+  std::fill(rest_.begin(), rest_.end(), Vec3::Zero());
+}
+
+void TwoWayCoupler::measured_exchange(double dt, Vec3& implicit_part, Vec3& explicit_part) const {
+  const fluid::Grid& g = solver_->grid();
+  const fluid::FlowFields& f = solver_->fields();
+  const double scale = load_params_.density * g.cell_volume() * dt;
+  implicit_part.setZero();
+  explicit_part.setZero();
+  for (int a = 0; a < 3; ++a) {
+    const fluid::Box L = g.lattice(a);
+    double im = 0.0, ex = 0.0;
+    for (int k = 0; k < L.n[2]; ++k)
+      for (int j = 0; j < L.n[1]; ++j)
+        for (int i = 0; i < L.n[0]; ++i) {
+          const std::array<int, 3> ijk{i, j, k};
+          if (ijk[a] == 0 || ijk[a] == g.n[a]) continue;  // boundary faces: identity rows
+          const std::ptrdiff_t q = L.id(i, j, k);
+          const std::size_t ca = g.cell_index(i, j, k);
+          std::array<int, 3> b = ijk;
+          b[a] -= 1;
+          const std::size_t cb = g.cell_index(b[0], b[1], b[2]);
+          const double k_bed = 0.5 * (k_bed_[ca] + k_bed_[cb]);
+          im -= (f.k_f[a][q] - k_bed) * f.u[a][q];
+          ex += f.src_f[a][q];
+        }
+    implicit_part[a] = scale * im;
+    explicit_part[a] = scale * ex;
+  }
+}
+
+void TwoWayCoupler::exchange_bookkeeping(CoupledRun& r, double dt) {
+  const dem::Particles& p = *r.p;
+  const dem::DemState& st = *r.st;
+  Vec3 s_total = Vec3::Zero();
+  double scale = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (row_[i] < 0) continue;
+    const StoneLoad& l = load_[i];
+    // exchange impulse: the load's, less the weight-and-pressure part it does not exchange
+    const double t_kick = st.load_time[i];
+    Vec3 j = st.load_impulse[i] - t_kick * l.held;
+    // asleep for the rest of the step: a fixed solid (v = 0, no added-mass reaction)
+    const double t_rest = std::max(0.0, dt - t_kick);
+    j += t_rest * (l.load.drag_coeff * l.load.fluid_velocity + (l.load.force - l.held));
+    s_total += j;
+    scale += j.norm();
+    force_[i] = j / dt + l.held - p.mass[i] * load_params_.gravity;
+    const Vec3 rest = j - beta_[i] * dt * u_int_[i];
+    const std::size_t k = static_cast<std::size_t>(row_[i]);
+    for (std::uint32_t e = map_.offset[k]; e < map_.offset[k + 1]; ++e)
+      rest_[map_.entry[e].cell] += map_.entry[e].w * rest;
+  }
+  pending_ = true;
+  pending_s_ = s_total;
+  pending_scale_ = scale;
+  pending_i_ = step_implicit_;  // the fluid's implicit share, measured right after its solve
+}
+
+}  // namespace riprap::coupling

@@ -1,0 +1,146 @@
+#pragma once
+// Two-way CFD-DEM coupling: the grid fluid (fluid/piso.hpp) and the stones (dem/advance.hpp)
+// in one loop, each moving the other. One coupled step of length dt (the loop of CFDEM's
+// cfdemSolverPiso, CFDEMcoupling-PUBLIC applications/solvers/cfdemSolverPiso; equations of
+// Zhou et al. 2010, J. Fluid Mech. 661:482, model A or B; ORACLES 7.1):
+//   1. Solids to the grid (cfdemCloud::evolve -> setVoidFraction): every stone in the water is
+//      mapped with its kernel (solid_map.hpp): alpha_f per cell (clamped, counted), and the drag
+//      coefficient beta_p of each stone, evaluated at its slip at the start of the step, gives
+//      the implicit exchange K_c = sum_p w_pc beta_p / (rho V_c) (CFDEM implicitCouple; the
+//      particle velocity does not enter K, so the split below is exact, which CFDEM's
+//      K = |sum F| / |U - U_s| is not).
+//   2. Fluid step (PISO, dt from the CFL target and dt_max): -K u implicit, and as the explicit
+//      body force the rest of the previous step's exchange (below).
+//   3. Flow at the stones, one sampling call each (grid_flow.hpp): u, Du/Dt, grad p, eps as the
+//      weighted means over the stone's row, after the fluid step. The loads (fluid_load.hpp) are
+//      frozen over the step, as CFDEM freezes u_f and K over a coupling interval.
+//   4. DEM sub-steps over dt (contacts, sleeping, drag integrated exactly inside each sub-step);
+//      the DEM accumulates what the load gave each stone (DemState::load_impulse).
+//   5. Exchange bookkeeping. The stones' exchange impulse J_p = load impulse - (m g + weight and
+//      pressure parts not exchanged, fluid_load.hpp) x time integrated (+ the load at rest for a
+//      sleeping stone, a fixed solid). Its implicit share beta_p u_p dt was taken by the fluid in
+//      step 2 (u_p is the weighted mean of the same cells, so sum_p beta_p u_p = sum_c rho V_c K_c
+//      u_c exactly); the rest, J_p - beta_p u_p dt, goes back through the stone's weights as the
+//      explicit body force of the next fluid step. What the stones receive is what the fluid
+//      loses, to round-off, per step (audit below).
+//   6. Events (landing, deposit landing, exit, rest) by the caller.
+// Sleeping stones stay in the map as fixed solids (U_s = 0, their drag in K). Cells below a
+// sloped or heightmap bed are solid: Brinkman penalisation K_bed (u -> 0 there within 1 / K_bed).
+// Audit: for each step n, S_n (the stones' exchange impulse) + I_n (the fluid's implicit
+// exchange in step n, from the solver's face fields) + E_{n+1} (its explicit exchange in step
+// n + 1, also from the face fields) = 0; the largest |S + I + E| / sum_p |J_p| is reported.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "coupling/fluid_load.hpp"
+#include "coupling/grid_flow.hpp"
+#include "coupling/one_way.hpp"
+#include "coupling/solid_map.hpp"
+#include "dem/dem_model.hpp"
+#include "fluid/flow_snapshot.hpp"
+#include "fluid/piso.hpp"
+
+namespace riprap::coupling {
+
+/// Undisturbed-velocity treatment of the sampled slip (research note 2.2-2.3; off by default:
+/// the kernel of width ~ d keeps the error at ~1 %).
+enum class SlipCorrection {
+  none,
+  /// Oseen estimate of the stone's own disturbance at its centre for deposit and sampling
+  /// kernels of variance s^2 each (s^2 = sigma^2 + dx^2 / 12: the kernel convolved with its
+  /// cell), Delta u = |f| R(Re) / (4 pi rho |u_r| 2 s^2), R from the regularised Oseenlet
+  /// (-> 1 at high Re), capped at 0.3 |u_r|; added back along the slip. For the centre mode
+  /// (s^2 = dx^2 / 12) this is the particle-centroid mean |f| / (2 rho |u_r| dx^2) of the note.
+  oseen,
+};
+
+struct TwoWaySetup {
+  bool enabled = false;
+  fluid::FluidSpec fluid;  ///< grid box, boundaries, model A/B, time step rules
+  MapSpec map;
+  SlipCorrection correction = SlipCorrection::none;
+  double bed_solid_k = 1.0e3;  ///< Brinkman coefficient of cells below the bed [1/s]
+};
+
+/// What the coupled loop did (summary.json run.fidelity).
+struct TwoWayTotals {
+  std::int64_t fluid_steps = 0;
+  double dt_min = 0.0, dt_max = 0.0;
+  std::int64_t pressure_iterations = 0;
+  std::int64_t clamped_cell_steps = 0;  ///< sum over steps of the clamped cells
+  std::size_t max_clamped_cells = 0;
+  double clamped_volume_max = 0.0;  ///< largest solid volume left out by the clamp in a step [m^3]
+  double audit_max = 0.0;           ///< largest relative momentum residual of a step
+  std::int64_t audited_steps = 0;
+  std::size_t bed_solid_cells = 0;
+  double wall_fluid = 0.0, wall_dem = 0.0;  ///< wall seconds in the fluid step and the DEM
+};
+
+/// The run state the coupled step advances (owned by the run, OneWaySimulation).
+struct CoupledRun {
+  const OneWayModel* model = nullptr;
+  dem::Particles* p = nullptr;
+  std::vector<StoneTrack>* tracks = nullptr;
+  const dem::DemModel* dem = nullptr;
+  dem::DemState* st = nullptr;
+  const std::vector<double>* join_time = nullptr;
+  const std::vector<Vec3>* join_x = nullptr;
+  const std::vector<Vec3>* join_v = nullptr;
+  const std::vector<double>* rest_speed = nullptr;
+};
+
+class TwoWayCoupler {
+ public:
+  /// Throws InputError for a grid the coupling cannot use (fewer than 2 cells a direction).
+  TwoWayCoupler(const TwoWaySetup& setup, const OneWayModel& model);
+
+  /// Advances the stones and the grid from their time to t1 in coupled steps (joins stones at
+  /// their water entry, records events). Returns the DEM statistics summed over the steps.
+  dem::AdvanceStats advance(CoupledRun& run, double t1);
+
+  const fluid::FluidSolver& solver() const { return *solver_; }
+  const TwoWayTotals& totals() const { return totals_; }
+  /// Force of the water on each stone over the last step (exchange + weight-free held part) [N].
+  const std::vector<Vec3>& stone_fluid_force() const { return force_; }
+  /// Frozen loads of the last step (index = stone; valid where the stone was in the water).
+  const std::vector<StoneLoad>& stone_loads() const { return load_; }
+  /// Flow at the recorded frame times (record_flow_frame).
+  const std::vector<fluid::FlowSnapshot>& flow_frames() const { return flow_frames_; }
+  void record_flow_frame();
+  /// Audit of the last completed step: S_n, I_n + E_{n+1} [N s].
+  Vec3 last_stone_impulse() const { return audit_s_; }
+  Vec3 last_fluid_impulse() const { return audit_f_; }
+
+ private:
+  void coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& sum);
+  void map_solids(CoupledRun& r);
+  void set_fluid_sources(double dt);
+  void exchange_bookkeeping(CoupledRun& r, double dt);
+  /// -(implicit, explicit) exchange the fluid took in its last step, from its face fields [N s].
+  void measured_exchange(double dt, Vec3& implicit, Vec3& explicit_part) const;
+
+  TwoWaySetup setup_;
+  LoadParams load_params_;
+  std::unique_ptr<fluid::FluidSolver> solver_;
+  GridFlow flow_;
+  SolidMap map_;
+  std::vector<std::int32_t> row_;        ///< mapping row of each stone, -1: not in the water
+  std::vector<double> beta_;             ///< frozen drag coefficient of the step [kg/s]
+  std::vector<StoneLoad> load_;          ///< frozen load of the step
+  std::vector<Vec3> u_int_;              ///< interior-face velocity at the stone
+  std::vector<Vec3> correction_;         ///< undisturbed-velocity correction taken off u [m/s]
+  std::vector<Vec3> force_;              ///< last fluid force on each stone [N]
+  std::vector<double> k_stone_, k_bed_;  ///< K_sl / rho per cell [1/s]
+  std::vector<Vec3> rest_;  ///< explicit exchange impulse waiting for the next step [N s]
+  std::vector<fluid::FlowSnapshot> flow_frames_;
+  TwoWayTotals totals_;
+  Vec3 audit_s_ = Vec3::Zero(), audit_f_ = Vec3::Zero();
+  Vec3 pending_s_ = Vec3::Zero(), pending_i_ = Vec3::Zero(), step_implicit_ = Vec3::Zero();
+  double pending_scale_ = 0.0;
+  bool pending_ = false;
+  double t_ = 0.0;
+};
+
+}  // namespace riprap::coupling
