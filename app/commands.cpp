@@ -81,9 +81,9 @@ void write_status(const fs::path& dir, const std::string& state, const std::stri
 
 std::unique_ptr<coupling::OneWaySimulation> make_simulation(
     const scene::Scene& sc, const std::vector<coupling::StoneInit>& stones) {
-  return std::make_unique<coupling::OneWaySimulation>(scene::make_one_way_model(sc), stones,
-                                                      scene::make_run_controls(sc),
-                                                      scene::make_contact_setup(sc, stones.size()));
+  return std::make_unique<coupling::OneWaySimulation>(
+      scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
+      scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
 }
 
 coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
@@ -91,6 +91,21 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
                                      const coupling::OneWaySimulation& sim) {
   auto fid = coupling::choose_fidelity(sc.fluid.coupling, stones, sim.terminal_speeds(),
                                        sc.water.depth, sc.water.present);
+  if (const coupling::TwoWayCoupler* tw = sim.two_way()) {
+    const auto& g = tw->solver().grid();
+    fid.coupling = "two_way";
+    fid.reason = fmt::format(
+        "two_way ({}): volume-averaged Navier-Stokes (PISO) on a {} x {} x {} grid of {:.3g} m "
+        "cells, stones mapped with a {} and the drag exchanged both ways; {} stones released "
+        "together, fall-out height Z_f = {:.1f} m (Bush et al. 2003)",
+        sc.fluid.coupling == coupling::CouplingRequest::two_way ? "requested"
+                                                                : "auto: collective cloud",
+        g.n[0], g.n[1], g.n[2], g.h[0],
+        sc.fluid.mapping == coupling::MapMode::kernel ? "stone-sized Gaussian kernel"
+                                                      : "centre-cell mapping",
+        fid.group_size, fid.fallout_height);
+    fid.cloud_effects_ignored = false;
+  }
   if (sim.contacts()) {
     const auto& dem = sc.contact.dem;
     fid.contacts = fmt::format(

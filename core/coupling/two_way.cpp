@@ -132,8 +132,11 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
         }
       }
     }
-    double dt = std::min(solver_->next_dt(), t1 - t_);
-    if (t_join - t_ > 1e-4) dt = std::min(dt, t_join - t_);
+    // Equal steps to the next stop (frame end or join): a short last step before a frame end
+    // would make the adaptive step (growth-limited) crawl back up over many steps.
+    const double t_stop = t_join - t_ > 1e-4 ? std::min(t1, t_join) : t1;
+    const double span = t_stop - t_;
+    const double dt = span / std::ceil(span / solver_->next_dt() * (1.0 - 1e-9));
     coupled_step(r, dt, sum);
     t_ += dt;
     r.st->t = t_;

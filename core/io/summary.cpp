@@ -245,6 +245,27 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
                      {"fallout_height", facts.fidelity.fallout_height},
                      {"group_solid_fraction", facts.fidelity.group_solid_fraction},
                      {"cloud_effects_ignored", facts.fidelity.cloud_effects_ignored}};
+  if (const coupling::TwoWayCoupler* tw = sim.two_way()) {  // what the coupled loop did
+    const auto& g = tw->solver().grid();
+    const auto& t = tw->totals();
+    run["fidelity"]["two_way"] = {
+        {"grid_cells", {g.n[0], g.n[1], g.n[2]}},
+        {"cell_size", {g.h[0], g.h[1], g.h[2]}},
+        {"grid_origin", {g.origin.x(), g.origin.y(), g.origin.z()}},
+        {"model", tw->solver().spec().model == fluid::CouplingModel::A ? "A" : "B"},
+        {"fluid_steps", t.fluid_steps},
+        {"dt_min", t.dt_min},
+        {"dt_max", t.dt_max},
+        {"pressure_iterations", t.pressure_iterations},
+        {"clamped_cell_steps", t.clamped_cell_steps},
+        {"max_clamped_cells", t.max_clamped_cells},
+        {"max_clamped_volume", t.clamped_volume_max},
+        {"bed_solid_cells", t.bed_solid_cells},
+        {"momentum_audit_max", t.audit_max},
+        {"audited_steps", t.audited_steps},
+        {"wall_seconds_fluid", t.wall_fluid},
+        {"wall_seconds_dem", t.wall_dem}};
+  }
   if (sim.contacts()) {
     const auto& c = sim.contact_totals();
     run["time_stepping"] = {

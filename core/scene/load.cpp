@@ -44,18 +44,37 @@ void read_water(const ObjectReader& top, Scene& s) {
 
 void read_fluid(const ObjectReader& top, Scene& s) {
   if (!top.given("fluid")) return;
-  const ObjectReader r(top.at("fluid"), top.ptr("fluid"), {"coupling", "drag", "added_mass"});
+  const ObjectReader r(top.at("fluid"), top.ptr("fluid"),
+                       {"coupling", "drag", "added_mass", "cell_size", "mapping", "kernel_width",
+                        "model", "slip_correction", "alpha_min", "dt_max"});
   const std::string c = r.choice("coupling", "auto", {"auto", "one_way", "two_way"});
-  if (c == "two_way") {
-    throw InputError(r.ptr("coupling"), "\"two_way\"",
-                     "\"auto\" or \"one_way\" in this version: the two-way CFD-DEM run loop is not "
-                     "available yet (the grid solver is being built)");
-  }
-  s.fluid.coupling =
-      c == "one_way" ? coupling::CouplingRequest::one_way : coupling::CouplingRequest::automatic;
+  s.fluid.coupling = c == "one_way"   ? coupling::CouplingRequest::one_way
+                     : c == "two_way" ? coupling::CouplingRequest::two_way
+                                      : coupling::CouplingRequest::automatic;
   const std::string drag = r.choice("drag", "schiller_naumann", coupling::drag_names());
   coupling::make_drag_law(drag, s.stones.sphericity, s.fluid.drag);
   s.fluid.added_mass = r.number("added_mass", 0.5, Range::closed(0.0, 2.0));
+  if (r.given("cell_size")) {
+    const Json& v = r.at("cell_size");
+    if (v.is_string()) {
+      if (v.get<std::string>() != "auto")
+        throw InputError(r.ptr("cell_size"), v.dump(), "\"auto\" or a cell size in metres > 0");
+      s.fluid.cell_size = 0.0;
+    } else {
+      s.fluid.cell_size = read_number(v, r.ptr("cell_size"), Range::positive("m"));
+    }
+  }
+  s.fluid.mapping = r.choice("mapping", "kernel", {"kernel", "centre"}) == "centre"
+                        ? coupling::MapMode::centre
+                        : coupling::MapMode::kernel;
+  s.fluid.kernel_width = r.number("kernel_width", 1.0, Range::closed(0.25, 4.0));
+  s.fluid.model =
+      r.choice("model", "A", {"A", "B"}) == "B" ? fluid::CouplingModel::B : fluid::CouplingModel::A;
+  s.fluid.slip_correction = r.choice("slip_correction", "none", {"none", "oseen"}) == "oseen"
+                                ? coupling::SlipCorrection::oseen
+                                : coupling::SlipCorrection::none;
+  s.fluid.alpha_min = r.number("alpha_min", 0.1, Range::closed(0.01, 0.9));
+  s.fluid.dt_max = r.number("dt_max", 0.02, Range::closed(1e-4, 0.1));
 }
 
 void read_time(const ObjectReader& top, Scene& s) {

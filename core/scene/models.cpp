@@ -1,4 +1,8 @@
 // Scene -> the models and controls the run loop takes.
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::scene {
@@ -38,6 +42,82 @@ coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_coun
   c.enabled = s.contact.enabled && (!s.contact.automatic || stone_count >= 2);
   c.spec = s.contact.dem;
   return c;
+}
+
+}  // namespace riprap::scene
+
+namespace riprap::scene {
+
+// "auto" keeps one-way in this version: a two-way run cannot be resumed from a checkpoint yet
+// (the solver's fields are not in it) and the paper samples take minutes, not the 60 s goal.
+// Set to true when both are done; the cloud test below is then the auto rule.
+constexpr bool kAutoPicksTwoWay = false;
+
+bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stones) {
+  if (!s.water.present || stones.empty()) return false;
+  if (s.fluid.coupling == coupling::CouplingRequest::two_way) return true;
+  if (s.fluid.coupling == coupling::CouplingRequest::one_way) return false;
+  if (!kAutoPicksTwoWay) return false;
+  // auto: the cloud test of the fidelity verdict (seam for its `recommended` coupling)
+  const coupling::OneWayModel m = make_one_way_model(s);
+  std::vector<double> w_s(stones.size());
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    const double d = stones[i].diameter;
+    w_s[i] = coupling::terminal_speed(m, {d, stones[i].density * sphere_volume(d)});
+  }
+  return coupling::choose_fidelity(s.fluid.coupling, stones, w_s, s.water.depth, true)
+      .cloud_effects_ignored;
+}
+
+coupling::TwoWaySetup make_two_way_setup(const Scene& s,
+                                         const std::vector<coupling::StoneInit>& stones) {
+  coupling::TwoWaySetup tw;
+  tw.enabled = wants_two_way(s, stones);
+  if (!tw.enabled) return tw;
+  const coupling::Box2& dom = s.domain;
+  if (!(dom.x1 - dom.x0 < 1e6 && dom.y1 - dom.y0 < 1e6))
+    throw InputError("/domain", "unbounded",
+                     "two-way coupling needs a bounded domain (\"x\": [x0, x1], \"y\": [y0, y1]) "
+                     "for its grid box");
+  // lowest bed point under the box (a slope or heightmap may go below z = 0)
+  double z_low = 0.0;
+  for (int i = 0; i <= 64; ++i)
+    for (int j = 0; j <= 64; ++j) {
+      const double x = dom.x0 + (dom.x1 - dom.x0) * i / 64.0;
+      const double y = dom.y0 + (dom.y1 - dom.y0) * j / 64.0;
+      z_low = std::min(z_low, s.bed.surface.height(x, y));
+    }
+  const Vec3 length(dom.x1 - dom.x0, dom.y1 - dom.y0, s.water.depth - z_low);
+  double h = s.fluid.cell_size;
+  if (h <= 0.0) {  // auto (scene.hpp)
+    std::vector<double> d;
+    for (const auto& st : stones) d.push_back(st.diameter);
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    const double d50 = d[d.size() / 2];
+    h = std::max(2.0 * d50, std::cbrt(length.x() * length.y() * length.z() / 60000.0));
+  }
+  for (int a = 0; a < 3; ++a)
+    if (length[a] / h < 1.5)
+      throw InputError("/fluid/cell_size", std::to_string(h) + " m",
+                       "a cell size that gives at least 2 cells along x, y and the depth");
+  fluid::FluidSpec& fs = tw.fluid;
+  fs.grid.origin = Vec3(dom.x0, dom.y0, z_low);
+  fs.grid.length = length;
+  fs.grid.cell_size = h;
+  fs.density = s.water.density;
+  fs.kinematic_viscosity = s.water.viscosity;
+  fs.model = s.fluid.model;
+  fs.current = s.current;
+  // inflow through x_min from the scene's current, outflow at x_max, slip sides and surface,
+  // the bed a rough wall (log law over the current's k_s)
+  fs.boundary.face[4] = fluid::FaceBc{fluid::BcType::wall_function};
+  fs.boundary.face[4].roughness = s.current.bed_roughness;
+  fs.time.dt_max = s.fluid.dt_max;
+  tw.map.mode = s.fluid.mapping;
+  tw.map.kernel_width = s.fluid.kernel_width;
+  tw.map.alpha_min = s.fluid.alpha_min;
+  tw.correction = s.fluid.slip_correction;
+  return tw;
 }
 
 }  // namespace riprap::scene

@@ -87,6 +87,14 @@ struct FluidSpec {
   coupling::CouplingRequest coupling = coupling::CouplingRequest::automatic;
   coupling::DragLaw drag = coupling::SchillerNaumann{};
   double added_mass = 0.5;  ///< C_a
+  // Two-way coupling (coupling/two_way.hpp), keys under /fluid:
+  double cell_size = 0.0;  ///< "cell_size": metres, or 0 = "auto" (make_two_way_setup)
+  coupling::MapMode mapping = coupling::MapMode::kernel;  ///< "mapping": kernel | centre
+  double kernel_width = 1.0;                              ///< "kernel_width": sigma / d
+  fluid::CouplingModel model = fluid::CouplingModel::A;   ///< "model": A | B
+  coupling::SlipCorrection slip_correction = coupling::SlipCorrection::none;  ///< none | oseen
+  double alpha_min = 0.1;  ///< "alpha_min": lower clamp of the fluid fraction
+  double dt_max = 0.02;    ///< "dt_max": longest coupled step [s]
 };
 
 struct TimeSpec {
@@ -146,6 +154,19 @@ std::vector<coupling::StoneInit> make_stones(const Scene& s);
 /// The one-way model and run controls of the scene.
 coupling::OneWayModel make_one_way_model(const Scene& s);
 coupling::RunControls make_run_controls(const Scene& s);
+/// Whether the run is two-way coupled: "two_way" requested, or "auto" and the fidelity test
+/// (coupling/fidelity.hpp) finds that the stones released together stay a collective cloud
+/// (switched off in this version: models.cpp kAutoPicksTwoWay). Seam: a `recommended` coupling
+/// of the fidelity verdict replaces the cloud test here.
+bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stones);
+/// The grid and coupling of a two-way run (enabled = wants_two_way). Grid box: the stone domain
+/// (x, y) from the lowest bed point under it to the surface. Cell size "auto":
+///   h = max(2 d50, (V_box / 60000)^(1/3)),  d50 = median stone diameter,
+/// the study's cells of 2-3 diameters (ORACLES 7.2), and at most ~60,000 cells so that a paper
+/// sample runs in about a minute on two cores. Throws InputError (naming the key) for a domain
+/// without bounds or a cell size that leaves fewer than 2 cells along a direction.
+coupling::TwoWaySetup make_two_way_setup(const Scene& s,
+                                         const std::vector<coupling::StoneInit>& stones);
 /// The contact setup of the run loop: disabled for "contact": {"model": "none"}, and for "auto"
 /// when the scene has fewer than two stones (stone_count: the stones make_stones gave).
 coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_count);
