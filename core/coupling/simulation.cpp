@@ -9,7 +9,8 @@
 namespace riprap::coupling {
 
 OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones,
-                                   RunControls controls, ContactSetup contacts)
+                                   RunControls controls, ContactSetup contacts,
+                                   const TwoWaySetup& two_way)
     : model_(std::move(model)), controls_(controls) {
   p_.reserve(stones.size());
   tracks_.resize(stones.size());
@@ -43,6 +44,10 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
   // that could never end (a guard, not a physics limit).
   time_cap_ = last_release + 20.0 * slowest_fall + 60.0;
   if (!controls_.auto_end) expected_end_ = controls_.end_time;
+  if (two_way.enabled) {  // the coupled loop moves the stones with the DEM
+    contacts.enabled = true;
+    two_way_ = std::make_shared<TwoWayCoupler>(two_way, model_);
+  }
   if (contacts.enabled) prepare_contacts(contacts);
   record_frame();
 }
@@ -66,22 +71,31 @@ bool OneWaySimulation::all_settled() const {
 
 void OneWaySimulation::advance_frame() {
   if (finished_) return;
-  if (contacts()) {
+  // One-way with contacts runs on the outer-step grid (contact_run.cpp); two-way steps the
+  // coupled loop to the frame end (two_way_run.cpp); point particles step stone by stone.
+  if (contacts() && !two_way_) {
     advance_frame_with_contacts();
     return;
   }
   double t1 = t_ + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
-  advance_point_particles(t1);
+  if (two_way_) {
+    advance_two_way(t1);
+  } else {
+    advance_point_particles(t1);
+  }
   t_ = t1;
   if (controls_.auto_end && all_settled()) {
     // Point particles end at the last event rather than at the frame boundary after it (with
-    // contacts, advance_frame_with_contacts judges rest at every outer step).
-    double t_last = frames_.back().time;
-    for (const auto& tr : tracks_) {
-      t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
+    // contacts, advance_frame_with_contacts judges rest at every outer step; two-way at frame
+    // ends).
+    if (!two_way_) {
+      double t_last = frames_.back().time;
+      for (const auto& tr : tracks_) {
+        t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
+      }
+      t_ = t_last;
     }
-    t_ = t_last;
     finished_ = true;
   } else if (!controls_.auto_end && t_ >= controls_.end_time) {
     finished_ = true;
@@ -138,6 +152,11 @@ void OneWaySimulation::record_frame() {
                                      : Vec3::Zero());
   }
   f.contact_force = contacts() ? dem_state_.force : std::vector<Vec3>(tracks_.size(), Vec3::Zero());
+  if (two_way_) {  // the grid's force on the stones, and the flow at this frame's time
+    if (two_way_->stone_fluid_force().size() == tracks_.size())
+      f.fluid_force = two_way_->stone_fluid_force();
+    two_way_->record_flow_frame();
+  }
   frames_.push_back(std::move(f));
 }
 
@@ -240,6 +259,8 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
 }
 
 void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
+  if (two_way_)  // the solver's fields are not in the checkpoint yet (two_way.hpp)
+    throw CheckpointError("checkpoint: resuming a two-way coupled run is not available yet");
   ar.begin("coupling::OneWaySimulation", 1);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");

@@ -13,11 +13,13 @@
 //    above the water falls ballistically (air drag neglected) to its exact water-entry point before
 //    it joins the DEM.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "coupling/one_way.hpp"
+#include "coupling/two_way.hpp"
 #include "dem/dem_model.hpp"
 #include "dem/particles.hpp"
 
@@ -86,8 +88,10 @@ void restore(ArchiveReader& ar, ContactTotals& c);
 
 class OneWaySimulation {
  public:
+  /// two_way.enabled: the grid fluid and the stones in one coupled loop (two_way.hpp); it runs
+  /// the DEM (contacts on) whatever `contacts` says.
   OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls,
-                   ContactSetup contacts = {});
+                   ContactSetup contacts = {}, const TwoWaySetup& two_way = {});
 
   bool finished() const { return finished_; }
   /// Advances to the next frame time (or to the end), records the frame.
@@ -106,6 +110,10 @@ class OneWaySimulation {
   const dem::Particles& particles() const { return p_; }
   const std::vector<StoneTrack>& tracks() const { return tracks_; }
   const std::vector<Frame>& frames() const { return frames_; }
+  /// Two-way coupling: the coupler (grid solver, totals) and the flow at each frame's time
+  /// (flow_frames()[k] belongs to frames()[k]); null / empty otherwise.
+  const TwoWayCoupler* two_way() const { return two_way_.get(); }
+  const std::vector<fluid::FlowSnapshot>& flow_frames() const;
   /// Still-water terminal speed of each stone under the model's drag law [m/s].
   const std::vector<double>& terminal_speeds() const { return w_s_; }
 
@@ -126,6 +134,7 @@ class OneWaySimulation {
   /// Contacts: records the frame at t_f (between two outer steps) from a copy of the state
   /// advanced to t_f; the state itself stays at t_.
   void record_frame_ahead(double t_f);
+  void advance_two_way(double t1);  // two_way_run.cpp
   /// Fluid load of stone i at state (x, v), time t, for the DEM (contact_run.cpp).
   dem::ParticleLoad stone_load(std::size_t i, const Vec3& x, const Vec3& v, double t) const;
   /// Stone i has landed (on the bed or the deposit, dem_state_.landing_time): it feels the
@@ -150,6 +159,7 @@ class OneWaySimulation {
   std::vector<Vec3> join_x_, join_v_;
   std::vector<double> rest_speed_;  ///< below this a landed stone counts as at rest [m/s]
   ContactTotals totals_;
+  std::shared_ptr<TwoWayCoupler> two_way_;  ///< two-way coupling only
 };
 
 }  // namespace riprap::coupling
