@@ -44,3 +44,31 @@ endif()
 if(RIPRAP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Install like a Debian tool (docs/install.md): the program in bin/, what it reads or shows the
+# user under share/riprap/. The report templates are also compiled into the binary
+# (render/CMakeLists.txt), so the installed program needs no source tree; the copies installed
+# here are for reading and for the editor (scene.schema.json, written by `riprap schema`).
+include(GNUInstallDirs)
+install(TARGETS riprap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/riprap/templates)
+install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/riprap/samples)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/riprap/docs)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/riprap/docs)
+install(CODE "execute_process(COMMAND \"$<TARGET_FILE:riprap>\" schema
+  OUTPUT_FILE \"${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json\" COMMAND_ERROR_IS_FATAL ANY)")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scene.schema.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/riprap)
+
+# `cpack` in the build folder makes riprap_VERSION_ARCH.deb; its Depends are the Debian runtime
+# libraries the binary links (dpkg-shlibdeps), plus chromium for `riprap report --pdf`.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME riprap)
+set(CPACK_PACKAGE_CONTACT "riprap maintainers <riprap@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "predicts where rock dumped from vessels lands under water")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "chromium")
+include(CPack)

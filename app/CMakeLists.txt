@@ -1,3 +1,3 @@
-add_executable(riprap main.cpp commands.cpp progress.cpp)
+add_executable(riprap main.cpp commands.cpp progress.cpp scene_tools.cpp)
 target_include_directories(riprap PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(riprap PRIVATE riprap_io_files riprap_report CLI11::CLI11 fmt::fmt riprap_warnings)

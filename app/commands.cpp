@@ -20,7 +20,10 @@
 #include "io/checkpoint.hpp"
 #include "io/run_files.hpp"
 #include "io/summary.hpp"
+#include "io/tables.hpp"
+#include "render/paraview_script.hpp"
 #include "render/report_files.hpp"
+#include "render/report_pdf.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::app {
@@ -147,6 +150,7 @@ void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
                           {"simulation_s", facts.wall.simulation},
                           {"output_s", facts.wall.output},
                           {"checkpoint_s", checkpoint_s}};
+  io::write_tables(g.out, summary);  // stones.csv, classes.csv: the summary for spreadsheets
   io::write_text_atomic(g.out / "summary.json", summary.dump(2) + "\n");
   if (!report_error.empty()) {
     throw std::runtime_error("report.html not written (summary.json is): " + report_error);
@@ -209,6 +213,7 @@ int execute(const Segment& g) {
     {
       ScopedTimer timer(facts.wall.output);
       files.finish();
+      if (sc.output.vtk) render::write_paraview_script(g.out);  // paraview --script=DIR/...
     }
     progress.update(sim.progress(), true);
     write_summary(g, facts, checkpoint_s, total_now);
@@ -300,7 +305,7 @@ int resume_command(const ResumeOptions& o) {
   return execute({sc, *sim, fidelity_of(sc, stones, *sim), dir, o.quiet, cadence, &ck, t_start});
 }
 
-int report_command(const std::vector<fs::path>& dirs, const fs::path& out) {
+int report_command(const std::vector<fs::path>& dirs, const fs::path& out, bool pdf) {
   std::vector<render::RunData> runs;
   for (const auto& dir : dirs) {
     if (!fs::exists(dir / "summary.json")) {
@@ -316,6 +321,8 @@ int report_command(const std::vector<fs::path>& dirs, const fs::path& out) {
     const auto res = render::write_report(r);
     std::printf("wrote %s (%zu figures, %.2f s)\n", (r.dir / "report.html").string().c_str(),
                 res.figures.size(), res.seconds);
+    if (fs::exists(r.dir / "vtk" / "stones.pvd")) render::write_paraview_script(r.dir);
+    if (pdf) std::printf("wrote %s\n", render::write_report_pdf(r.dir).string().c_str());
   }
   if (runs.size() >= 2) {
     const fs::path folder = out.empty() ? dirs.front() : out;

@@ -28,7 +28,14 @@ int resume_command(const ResumeOptions& o);
 int check_command(const std::filesystem::path& scene, const std::vector<std::string>& overrides);
 /// Rebuilds DIR/report.html (and its figures) from DIR/summary.json and DIR/results.h5 for
 /// every DIR; with several, also writes comparison.html into `out` (default: the first DIR).
-int report_command(const std::vector<std::filesystem::path>& dirs,
-                   const std::filesystem::path& out);
+/// With pdf, also prints each DIR/report.html to DIR/report.pdf (headless Chromium).
+int report_command(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out,
+                   bool pdf = false);
+/// Prints the JSON Schema of a scene (draft 2020-12), learnt from the validator.
+int schema_command();
+/// Prints the commented starting scene of a throw preset.
+int init_command(const std::string& preset);
+/// The presets init knows.
+std::vector<std::string> init_presets();
 
 }  // namespace riprap::app

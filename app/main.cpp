@@ -55,6 +55,21 @@ int main(int argc, char** argv) {
                          "Folder for comparison.html when several DIRs are given (default: the "
                          "first DIR)");
 
+  bool report_pdf = false;
+  report_cmd->add_flag("--pdf", report_pdf,
+                       "Also print each DIR/report.html to DIR/report.pdf (A4, headless Chromium)");
+
+  auto* schema_cmd = cli.add_subcommand(
+      "schema", "Print the JSON Schema (draft 2020-12) of a scene file, for editors");
+  std::string init_preset;
+  auto* init_cmd = cli.add_subcommand(
+      "init",
+      "Print a commented starting scene that runs as written: riprap init --preset "
+      "barge > scene.json");
+  init_cmd->add_option("--preset", init_preset, "Throw preset")
+      ->required()
+      ->check(CLI::IsMember(riprap::app::init_presets()));
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,7 +80,9 @@ int main(int argc, char** argv) {
     if (*run_cmd) return riprap::app::run_command(run);
     if (*resume_cmd) return riprap::app::resume_command(resume);
     if (*check_cmd) return riprap::app::check_command(check_scene, check_overrides);
-    if (*report_cmd) return riprap::app::report_command(report_dirs, report_out);
+    if (*report_cmd) return riprap::app::report_command(report_dirs, report_out, report_pdf);
+    if (*schema_cmd) return riprap::app::schema_command();
+    if (*init_cmd) return riprap::app::init_command(init_preset);
   } catch (const riprap::InputError& e) {
     std::fprintf(stderr, "riprap: error: %s\n", e.what());
     return 2;

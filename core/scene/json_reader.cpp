@@ -79,6 +79,27 @@ std::string render(const Json& v) {
 }
 
 namespace {
+
+thread_local SchemaTrace* g_trace = nullptr;
+
+// The JSON Schema of a Range: bounds as (exclusive) minimum/maximum, the unit in the text.
+Json range_schema(const Range& r) {
+  Json j{{"type", "number"}};
+  if (std::isfinite(r.lo)) j[r.lo_open ? "exclusiveMinimum" : "minimum"] = r.lo;
+  if (std::isfinite(r.hi)) j[r.hi_open ? "exclusiveMaximum" : "maximum"] = r.hi;
+  j["description"] = r.describe();
+  return j;
+}
+
+const Json& vec3_schema() {
+  static const Json j{{"type", "array"},
+                      {"items", {{"type", "number"}}},
+                      {"minItems", 3},
+                      {"maxItems", 3},
+                      {"description", "[x, y, z]"}};
+  return j;
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + ("\"" + x + "\"");
@@ -86,8 +107,19 @@ std::string join(const std::vector<std::string>& v) {
 }
 }  // namespace
 
+SchemaTrace::SchemaTrace() : outer_(g_trace) {
+  g_trace = this;
+}
+SchemaTrace::~SchemaTrace() {
+  g_trace = outer_;
+}
+void SchemaTrace::report(const std::string& pointer, Json schema) {
+  if (g_trace) g_trace->fragments_.push_back({pointer, std::move(schema)});
+}
+
 ObjectReader::ObjectReader(const Json& j, std::string pointer, std::vector<std::string> allowed)
     : j_(j), pointer_(std::move(pointer)), allowed_(std::move(allowed)) {
+  if (g_trace) SchemaTrace::report(pointer_, {{"type", "object"}, {"x-keys", allowed_}});
   if (!j_.is_object()) {
     throw InputError(pointer_.empty() ? "/" : pointer_, render(j_), "expected a JSON object");
   }
@@ -112,6 +144,7 @@ void ObjectReader::missing(const std::string& key) const {
 }
 
 double read_number(const Json& v, const std::string& pointer, const Range& range) {
+  if (g_trace) SchemaTrace::report(pointer, range_schema(range));
   if (!v.is_number()) throw InputError(pointer, render(v), range.describe());
   const double x = v.get<double>();
   if (!range.contains(x)) throw InputError(pointer, render(v), range.describe());
@@ -123,23 +156,33 @@ Vec3 read_vec3(const Json& v, const std::string& pointer) {
     throw InputError(pointer, render(v), "an array of 3 numbers [x, y, z]");
   }
   Vec3 r;
-  for (int i = 0; i < 3; ++i) {
-    r[i] = read_number(v[static_cast<std::size_t>(i)], pointer + "/" + std::to_string(i),
-                       Range::any());
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Json& x = v[i];
+    if (!x.is_number() || !std::isfinite(x.get<double>()))
+      throw InputError(pointer + "/" + std::to_string(i), render(x), Range::any().describe());
+    r[static_cast<int>(i)] = x.get<double>();
   }
   return r;
 }
 
 double ObjectReader::number(const std::string& key, double fallback, const Range& range) const {
+  if (g_trace) SchemaTrace::report(ptr(key), range_schema(range));
   return given(key) ? read_number(j_.at(key), ptr(key), range) : fallback;
 }
 
 double ObjectReader::number(const std::string& key, const Range& range) const {
+  if (g_trace) SchemaTrace::report(ptr(key), range_schema(range));
   if (!given(key)) missing(key);
   return read_number(j_.at(key), ptr(key), range);
 }
 
 int ObjectReader::integer(const std::string& key, int fallback, int lo, int hi) const {
+  if (g_trace) {
+    SchemaTrace::report(ptr(key), {{"type", "integer"},
+                                   {"minimum", lo},
+                                   {"maximum", hi},
+                                   {"description", fmt::format("an integer in [{}, {}]", lo, hi)}});
+  }
   if (!given(key)) return fallback;
   const Json& v = j_.at(key);
   const std::string allowed = fmt::format("an integer in [{}, {}]", lo, hi);
@@ -153,12 +196,14 @@ int ObjectReader::integer(const std::string& key, int fallback, int lo, int hi) 
 }
 
 bool ObjectReader::boolean(const std::string& key, bool fallback) const {
+  if (g_trace) SchemaTrace::report(ptr(key), {{"type", "boolean"}});
   if (!given(key)) return fallback;
   if (!j_.at(key).is_boolean()) throw InputError(ptr(key), render(j_.at(key)), "true or false");
   return j_.at(key).get<bool>();
 }
 
 std::string ObjectReader::text(const std::string& key, const std::string& fallback) const {
+  if (g_trace) SchemaTrace::report(ptr(key), {{"type", "string"}});
   if (!given(key)) return fallback;
   if (!j_.at(key).is_string()) throw InputError(ptr(key), render(j_.at(key)), "a string");
   return j_.at(key).get<std::string>();
@@ -166,6 +211,7 @@ std::string ObjectReader::text(const std::string& key, const std::string& fallba
 
 std::string ObjectReader::choice(const std::string& key, const std::string& fallback,
                                  const std::vector<std::string>& options) const {
+  if (g_trace) SchemaTrace::report(ptr(key), {{"enum", options}});
   if (!given(key)) return fallback;
   const Json& v = j_.at(key);
   const std::string s = v.is_string() ? v.get<std::string>() : "";
@@ -179,19 +225,28 @@ std::string ObjectReader::choice(const std::string& key, const std::string& fall
 }
 
 Vec3 ObjectReader::vec3(const std::string& key, const Vec3& fallback) const {
+  if (g_trace) SchemaTrace::report(ptr(key), vec3_schema());
   return given(key) ? read_vec3(j_.at(key), ptr(key)) : fallback;
 }
 
 Vec3 ObjectReader::vec3(const std::string& key) const {
+  if (g_trace) SchemaTrace::report(ptr(key), vec3_schema());
   if (!given(key)) missing(key);
   return read_vec3(j_.at(key), ptr(key));
 }
 
 std::pair<double, double> ObjectReader::interval(const std::string& key,
                                                  std::pair<double, double> fallback) const {
+  const std::string allowed = "an array [min, max] of two numbers with min < max [m]";
+  if (g_trace) {
+    SchemaTrace::report(ptr(key), {{"type", "array"},
+                                   {"items", {{"type", "number"}}},
+                                   {"minItems", 2},
+                                   {"maxItems", 2},
+                                   {"description", allowed}});
+  }
   if (!given(key)) return fallback;
   const Json& v = j_.at(key);
-  const std::string allowed = "an array [min, max] of two numbers with min < max [m]";
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
     throw InputError(ptr(key), render(v), allowed);
   }

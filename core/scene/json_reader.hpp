@@ -79,4 +79,33 @@ class ObjectReader {
 double read_number(const Json& v, const std::string& pointer, const Range& range);
 Vec3 read_vec3(const Json& v, const std::string& pointer);
 
+/// What the readers accept, as JSON Schema, for `riprap schema` (scene/schema.cpp). While a
+/// SchemaTrace lives on this thread, every ObjectReader reports its allowed keys and every getter
+/// (and read_number/read_vec3) the schema of the value it accepts at its JSON pointer, whether
+/// or not the key is given: the validator describes itself, there is no second list of keys.
+class SchemaTrace {
+ public:
+  struct Fragment {
+    std::string pointer;
+    Json schema;
+  };
+  SchemaTrace();
+  ~SchemaTrace();
+  SchemaTrace(const SchemaTrace&) = delete;
+  SchemaTrace& operator=(const SchemaTrace&) = delete;
+  const std::vector<Fragment>& fragments() const { return fragments_; }
+  /// Reports to the active trace, if any (the getters call this).
+  static void report(const std::string& pointer, Json schema);
+
+ private:
+  std::vector<Fragment> fragments_;
+  SchemaTrace* outer_;
+};
+
+/// For a value read by hand-written code rather than a getter: what it accepts besides what the
+/// getters report (e.g. "auto" for time.end). No-op unless a SchemaTrace is active.
+inline void schema_hint(const std::string& pointer, Json schema) {
+  SchemaTrace::report(pointer, std::move(schema));
+}
+
 }  // namespace riprap::scene

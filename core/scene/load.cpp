@@ -18,6 +18,7 @@ namespace {
 void read_top(const ObjectReader& r, Scene& s) {
   s.name = r.text("name", s.name);
   s.description = r.text("description", "");
+  schema_hint(r.ptr("seed"), {{"type", "integer"}, {"minimum", 0}});
   if (r.given("seed")) {
     const Json& v = r.at("seed");
     if (!v.is_number_integer() || v.get<std::int64_t>() < 0) {
@@ -66,6 +67,7 @@ void read_time(const ObjectReader& top, Scene& s) {
   s.contact.dem.time.dem_step = r.number("dem_step", 0.0, Range::non_negative("s"));
   s.contact.dem.time.load_tolerance =
       r.number("dem_load_tolerance", s.contact.dem.time.load_tolerance, Range::closed(0.0, 0.5));
+  schema_hint(r.ptr("end"), {{"const", "auto"}});
   if (r.given("end")) {
     const Json& v = r.at("end");
     if (v.is_string() && v.get<std::string>() == "auto") {
@@ -98,6 +100,8 @@ Scene parse(const Json& j, const std::filesystem::path& base_dir) {
       j, "",
       {"name", "description", "seed", "gravity", "water", "current", "domain", "bed", "material",
        "stones", "release", "fluid", "contact", "time", "output", "check", "design"});
+  // "check": what the sample tests assert (tests/regression/samples_test.cpp); not read here.
+  schema_hint(top.ptr("check"), {{"type", "object"}});
   Scene s;
   s.base_dir = base_dir;
   read_top(top, s);

@@ -206,8 +206,8 @@ void read_release(const ObjectReader& top, Scene& s) {
   for (const KeyUse& u : key_uses()) keys.emplace_back(u.key);
   const ObjectReader r(top.at("release"), top.ptr("release"), keys);
   ReleaseSpec& rel = s.release;
-  const std::string preset = r.text("preset", "point");
-  r.choice("preset", "point", {"point", "bag", "grab", "side_dump", "barge", "explicit"});
+  const std::string preset =
+      r.choice("preset", "point", {"point", "bag", "grab", "side_dump", "barge", "explicit"});
   rel.preset = preset == "grab"        ? Preset::grab
                : preset == "barge"     ? Preset::barge
                : preset == "bag"       ? Preset::bag

@@ -268,6 +268,13 @@ void read_design(const ObjectReader& top, Scene& s) {
   if (!top.given("design")) return;
   const ObjectReader r(top.at("design"), top.ptr("design"), {"area", "thickness"});
   s.design.thickness = r.number("thickness", 0.0, Range{0.0, 100.0, true, true, "m"});
+  schema_hint(
+      r.ptr("area"),
+      {{"type", "array"},
+       {"minItems", 3},
+       {"items",
+        {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 2}, {"maxItems", 2}}},
+       {"description", "a polygon of [x, y] points [m]"}});
   if (!r.given("area")) return;
   const Json& a = r.at("area");
   const std::string ptr = r.ptr("area");
