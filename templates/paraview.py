@@ -9,14 +9,19 @@ import json
 import os
 import sys
 
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction,
-                             Glyph, OpenDataFile, Render, SaveScreenshot,
-                             Show, Slice)
-
 try:
     RUN_DIR = os.path.dirname(os.path.abspath(__file__))
 except NameError:  # some ParaView versions run --script without __file__
-    RUN_DIR = @RUN_DIR@
+    RUN_DIR = __RUN_DIR__
+# This file is called paraview.py: its own folder on sys.path would shadow the paraview package.
+sys.path = [p for p in sys.path if os.path.abspath(p or ".") != RUN_DIR]
+if getattr(sys.modules.get("paraview"), "__file__", None) == os.path.join(RUN_DIR, "paraview.py"):
+    del sys.modules["paraview"]
+
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction,
+                             GetScalarBar, Glyph, OpenDataFile, Render, SaveScreenshot,
+                             Show, Slice)  # noqa: E402
+
 VTK_DIR = os.path.join(RUN_DIR, "vtk")
 
 
@@ -70,12 +75,19 @@ if names:
                              [0.84, 0.15, 0.16], [0.58, 0.4, 0.74], [0.55, 0.34, 0.29],
                              [0.89, 0.47, 0.76], [0.5, 0.5, 0.5])[:max(1, len(names))], [])
 stone_display.SetScalarBarVisibility(view, True)
+bar = GetScalarBar(lut, view)
+bar.Title = "size class"
+bar.ComponentTitle = ""
+bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
+bar.TitleFontSize = bar.LabelFontSize = 12
+bar.ScalarBarLength = 0.25
+bar.WindowLocation = "Upper Left Corner"
 
 bed_file = os.path.join(VTK_DIR, "bed.vtp")
 if os.path.exists(bed_file):
     bed = OpenDataFile(bed_file)
     bed_display = Show(bed, view)
-    ColorBy(bed_display, None)
+    bed_display.ColorArrayName = ["POINTS", ""]  # a plain colour
     bed_display.DiffuseColor = [0.80, 0.72, 0.55]
     bed_display.Opacity = 0.6
 
@@ -92,17 +104,43 @@ if os.path.exists(flow_file):
     ColorBy(cut_display, ("CELLS", "velocity", "Magnitude"))
     cut_display.RescaleTransferFunctionToDataRange(True, False)
     cut_display.SetScalarBarVisibility(view, True)
+    speed_bar = GetScalarBar(GetColorTransferFunction("velocity"), view)
+    speed_bar.Title = "flow speed [m/s]"
+    speed_bar.ComponentTitle = ""
+    speed_bar.TitleColor = speed_bar.LabelColor = [0.1, 0.1, 0.1]
+    speed_bar.TitleFontSize = speed_bar.LabelFontSize = 12
+    speed_bar.ScalarBarLength = 0.25
+    speed_bar.WindowLocation = "Upper Right Corner"
     cut_display.Opacity = 0.85
     outline = Show(flow, view)
     outline.SetRepresentationType("Outline")
-    ColorBy(outline, None)
+    outline.ColorArrayName = ["POINTS", ""]
     outline.AmbientColor = outline.DiffuseColor = [0.3, 0.3, 0.3]
 
-# Look across the current (from -y), z up: drift runs left to right.
-view.CameraPosition = [0.0, -1.0, 0.0]
-view.CameraFocalPoint = [0.0, 0.0, 0.0]
+# Frame the stones from release to rest (the bed and the flow box reach far beyond them).
+box = [1e300, -1e300] * 3
+for t in (times[0], times[-1]) if times else (0.0,):
+    spheres.UpdatePipeline(t)
+    b = spheres.GetDataInformation().GetBounds()
+    for k in range(3):
+        box[2 * k] = min(box[2 * k], b[2 * k])
+        box[2 * k + 1] = max(box[2 * k + 1], b[2 * k + 1])
+box[4] = min(box[4], 0.0)  # down to the bed
+pad = 0.05 * max(box[1] - box[0], box[3] - box[2], box[5] - box[4]) + 0.3
+box = [v + (pad if k % 2 else -pad) for k, v in enumerate(box)]
+
+# Look across the current from slightly above (from -y), z up: drift runs left to right. The
+# distance fits the box into the 30 degree view angle.
+Render(view)
+centre = [0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), 0.5 * (box[4] + box[5])]
+extent = max(box[1] - box[0], 1.7 * (box[5] - box[4]))  # the image is 1.7 times wider than tall
+direction = [0.25, -1.0, 0.3]
+norm = sum(d * d for d in direction) ** 0.5
+distance = 0.5 * extent / 0.268 + 0.5 * (box[3] - box[2])  # tan(15 deg) = 0.268
+view.CameraFocalPoint = centre
+view.CameraPosition = [c + distance * d / norm for c, d in zip(centre, direction)]
 view.CameraViewUp = [0.0, 0.0, 1.0]
-view.ResetCamera()
+view.CameraViewAngle = 30
 Render(view)
 
 if "--png" in sys.argv:

@@ -102,10 +102,15 @@ class SchemaTrace {
   SchemaTrace* outer_;
 };
 
-/// For a value read by hand-written code rather than a getter: what it accepts besides what the
-/// getters report (e.g. "auto" for time.end). No-op unless a SchemaTrace is active.
+/// For a value read by hand-written code rather than a getter: a schema the value must also
+/// satisfy (e.g. the EN 13383 class names). No-op unless a SchemaTrace is active.
 inline void schema_hint(const std::string& pointer, Json schema) {
   SchemaTrace::report(pointer, std::move(schema));
+}
+/// A schema the value may satisfy instead of what the getters report (e.g. "auto" for
+/// time.end). No-op unless a SchemaTrace is active.
+inline void schema_alternative(const std::string& pointer, Json schema) {
+  SchemaTrace::report(pointer, {{"x-alternative", std::move(schema)}});
 }
 
 }  // namespace riprap::scene

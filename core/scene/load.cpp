@@ -67,7 +67,7 @@ void read_time(const ObjectReader& top, Scene& s) {
   s.contact.dem.time.dem_step = r.number("dem_step", 0.0, Range::non_negative("s"));
   s.contact.dem.time.load_tolerance =
       r.number("dem_load_tolerance", s.contact.dem.time.load_tolerance, Range::closed(0.0, 0.5));
-  schema_hint(r.ptr("end"), {{"const", "auto"}});
+  schema_alternative(r.ptr("end"), {{"const", "auto"}});
   if (r.given("end")) {
     const Json& v = r.at("end");
     if (v.is_string() && v.get<std::string>() == "auto") {

@@ -9,6 +9,7 @@
 // the checks across keys, e.g. a release inside the domain: `riprap check` does those).
 #include "scene/schema.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "common/error.hpp"
@@ -93,8 +94,8 @@ Json allow_null(Json s) {
     s["anyOf"].push_back({{"type", "null"}});
     return s;
   }
-  if (s.contains("const")) return {{"anyOf", Json::array({s, {{"type", "null"}}})}};
-  return s;
+  if (s.empty()) return s;
+  return {{"anyOf", Json::array({s, {{"type", "null"}}})}};
 }
 
 Json generate(const Node& n, const std::string& pointer, std::vector<std::string>& untyped) {
@@ -135,7 +136,26 @@ SceneSchema scene_schema() {
       // A probe may stop early (the heightmap probe names a file that does not exist): what
       // the readers reported up to there still counts.
     }
-    for (const auto& f : t.fragments()) add(root, f);
+    // Several getters at one pointer in one parse all apply to the value (allOf); an
+    // alternative (schema_alternative) is what the value may be instead.
+    std::vector<SchemaTrace::Fragment> joined;
+    for (const auto& f : t.fragments()) {
+      if (f.schema.contains("x-keys")) {
+        add(root, f);
+      } else if (f.schema.contains("x-alternative")) {
+        add(root, {f.pointer, f.schema["x-alternative"]});
+      } else {
+        auto it = std::find_if(joined.begin(), joined.end(),
+                               [&](const auto& g) { return g.pointer == f.pointer; });
+        if (it == joined.end()) {
+          joined.push_back({f.pointer, Json::array({f.schema})});
+        } else if (std::find(it->schema.begin(), it->schema.end(), f.schema) == it->schema.end()) {
+          it->schema.push_back(f.schema);
+        }
+      }
+    }
+    for (const auto& g : joined)
+      add(root, {g.pointer, g.schema.size() == 1 ? g.schema[0] : Json{{"allOf", g.schema}}});
   };
   for (const auto& preset : starter_presets()) {
     trace(Json::parse(starter_scene(preset), nullptr, true, /*ignore_comments=*/true));

@@ -68,6 +68,9 @@ void read_curve(const ObjectReader& g, Scene& s) {
     }
   } else {
     c.kind = GradationKind::standard;
+    std::vector<std::string> class_names;
+    for (const auto& k : en13383_classes()) class_names.emplace_back(k.name);
+    schema_hint(g.ptr("class"), {{"enum", class_names}});
     c.standard = g.text("class", "");
     const En13383Class* std_class = find_en13383(c.standard);
     if (!std_class) {
