@@ -26,6 +26,9 @@ if os.path.isdir(os.path.join(dist, "paraview")):
 
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402  (python3-vtk9)
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+import numpy as np  # noqa: E402
+
+BLUE, ORANGE = (0.12, 0.47, 0.71), (1.0, 0.5, 0.05)  # classes 0 and 1 in templates/paraview.py
 
 
 def pixels(png):
@@ -35,15 +38,20 @@ def pixels(png):
     img = r.GetOutput()
     w, h, _ = img.GetDimensions()
     a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
-    return a
+    return a[::-1]  # VTK images start at the bottom row
 
 
-def class_pixels(a, which):
-    """Pixels of the two first class colours of the script's palette (blue, orange; shaded, so
-    by hue), between the legends (the left and right 15 % of the image)."""
-    body = a[:, int(0.15 * a.shape[1]) : int(0.85 * a.shape[1])]
-    r, b = body[:, :, 0], body[:, :, 2]
-    return int(((b - r > 60) if which == "blue" else ((r - b > 120) & (r > 150))).sum())
+def class_pixels(a, colour):
+    """Pixels of a palette colour (shaded: the same chromaticity, each channel over the
+    brightest within 0.1), below the legends (the top 35 % of the image) and away from the
+    sides (15 %), where the stones lie on the bed at the last frame."""
+    h, w = a.shape[0], a.shape[1]
+    body = a[int(0.35 * h) :, int(0.15 * w) : int(0.85 * w)].astype(float)
+    top = body.max(axis=2)
+    lit = top > 60
+    ratio = body / np.maximum(top, 1)[:, :, None]
+    want = np.array(colour) / max(colour)
+    return int((lit & (abs(ratio - want) < 0.1).all(axis=2)).sum())
 
 
 def coloured(a):
@@ -92,8 +100,8 @@ with Scratch("paraview") as tmp:
                                              "--set", "output.hdf5=false"])
     check(os.path.exists(os.path.join(out, "paraview.py")), "the run wrote no paraview.py")
     a = render(out, "stones.png")
-    blue = class_pixels(a, "blue")
-    orange = class_pixels(a, "orange")
+    blue = class_pixels(a, BLUE)
+    orange = class_pixels(a, ORANGE)
     base = coloured(a)
     check(blue > 20 and orange > 20, "stones not drawn in their class colours: %d blue, %d "
           "orange pixels" % (blue, orange))
