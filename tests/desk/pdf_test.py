@@ -1,10 +1,11 @@
 """`riprap report DIR --pdf` (docs/report.md): DIR/report.pdf printed by headless Chromium,
 checked with poppler-utils: A4 pages; every figure of report.html in it once, at its pixel size
-(pdfimages lists an image once per page it is drawn on, so a figure split across two pages
-would be listed twice); a page count between what the figures alone need and one page per
-figure plus the text; a browser that cannot be found is an error that leaves no report.pdf.
+(pdfimages lists an image once per page it is drawn on) with its caption on the same page
+(a figure not split across pages: templates/report.css break-inside: avoid); a page count
+between what the figures alone need and one page per figure plus the text; a browser that cannot be found is an error that leaves no report.pdf.
 usage: pdf_test.py RIPRAP
 """
+import html as htmllib
 import math
 import os
 import re
@@ -15,7 +16,7 @@ import sys
 from desk_util import Scratch, check, init_run, must, run
 
 riprap = sys.argv[1]
-for tool in ("pdfinfo", "pdfimages"):
+for tool in ("pdfinfo", "pdfimages", "pdftotext"):
     check(shutil.which(tool), "%s not found: scripts/setup installs poppler-utils" % tool)
 
 
@@ -58,6 +59,20 @@ with Scratch("pdf") as tmp:
     got = sorted((int(i[3]), int(i[4])) for i in images if i[2] == "image")
     check(got == want, "images in the PDF %s, figures of the report %s (a figure missing, "
           "or split over two pages)" % (got, want))
+
+    # A figure kept whole: its caption is on the page its image is drawn on (images are listed
+    # in document order, as the figures are).
+    def norm(t):
+        return re.sub(r"\s+", " ", t).strip()
+    captions = [norm(htmllib.unescape(re.sub(r"<[^>]+>", " ", c)))
+                for c in re.findall(r"<figcaption>(.*?)</figcaption>", html, re.S)]
+    check(len(captions) == len(want), "%d captions for %d figures" % (len(captions), len(want)))
+    image_pages = [int(i[0]) for i in images if i[2] == "image"]
+    for caption, page in zip(captions, image_pages):
+        text = norm(must(["pdftotext", "-f", str(page), "-l", str(page), pdf, "-"]))
+        start = " ".join(caption.split()[:4])
+        check(start in text, "figure \"%s\" split: its image is on page %d, its caption is not"
+              % (start, page))
 
     # The figures alone need sum(height at the printed width) / usable page height pages.
     usable_w, usable_h = 210 - 2 * 12, 297 - 2 * 14  # mm, templates/report.css @page
