@@ -10,7 +10,6 @@ import glob
 import json
 import os
 import re
-import shutil
 import sys
 
 from desk_util import Scratch, check, must

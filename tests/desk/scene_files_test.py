@@ -18,7 +18,7 @@ import sys
 
 import jsonschema
 
-from desk_util import Scratch, check, fail, load_scene, must, run
+from desk_util import Scratch, check, load_scene, must, run
 
 riprap, source = sys.argv[1], sys.argv[2]
 PRESETS = ["point", "bag", "grab", "side_dump", "barge"]
