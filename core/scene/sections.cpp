@@ -68,6 +68,9 @@ void read_curve(const ObjectReader& g, Scene& s) {
     }
   } else {
     c.kind = GradationKind::standard;
+    std::vector<std::string> class_names;
+    for (const auto& k : en13383_classes()) class_names.emplace_back(k.name);
+    schema_hint(g.ptr("class"), {{"enum", class_names}});
     c.standard = g.text("class", "");
     const En13383Class* std_class = find_en13383(c.standard);
     if (!std_class) {
@@ -308,6 +311,13 @@ void read_design(const ObjectReader& top, Scene& s) {
   s.design.thickness = r.number("thickness", 0.0, Range{0.0, 100.0, true, true, "m"});
   s.design.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, false, true, ""});
   s.design.map_cell_size = r.number("map_cell_size", 0.0, Range{0.0, 100.0, false, false, "m"});
+  schema_hint(
+      r.ptr("area"),
+      {{"type", "array"},
+       {"minItems", 3},
+       {"items",
+        {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 2}, {"maxItems", 2}}},
+       {"description", "a polygon of [x, y] points [m]"}});
   if (!r.given("area")) return;
   const Json& a = r.at("area");
   const std::string ptr = r.ptr("area");
