@@ -224,6 +224,32 @@ int execute(const Segment& g) {
   return 0;
 }
 
+/// An output folder named by `option`: refused (usage error, exit 2) when it or one of its
+/// parents exists as something other than a folder. Touches nothing.
+void check_out_dir(const fs::path& dir, const std::string& option) {
+  std::error_code ec;
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    const auto st = fs::status(p, ec);
+    if (fs::exists(st) && !fs::is_directory(st)) {
+      throw InputError(option, dir.string(),
+                       p == dir
+                           ? "a folder (created when missing), not an existing file"
+                           : "a folder path; its part " + p.string() + " is a file, not a folder");
+    }
+    if (p == p.parent_path()) break;
+  }
+}
+
+/// Creates the checked output folder; a failure (permissions, read-only disk) is a usage error.
+void make_out_dir(const fs::path& dir, const std::string& option) {
+  try {
+    fs::create_directories(dir);
+  } catch (const fs::filesystem_error& e) {
+    throw InputError(option, dir.string(),
+                     "a folder riprap can create (" + e.code().message() + ")");
+  }
+}
+
 /// state of DIR/status.json, or "" if there is none.
 std::string status_state(const fs::path& dir) {
   std::ifstream in(dir / "status.json");
@@ -240,6 +266,9 @@ std::string status_state(const fs::path& dir) {
 int check_command(const fs::path& scene_path, const std::vector<std::string>& overrides) {
   const scene::Scene sc = scene::load_scene_file(scene_path, overrides);
   const auto stones = scene::make_stones(sc);
+  // Everything run refuses before it starts, check refuses too (e.g. a /time/dem_step above the
+  // stability limit, known only once the stones are made).
+  make_simulation(sc, stones);
   std::printf("%s: ok (%zu stones, preset and keys valid)\n", scene_path.string().c_str(),
               stones.size());
   return 0;
@@ -248,12 +277,13 @@ int check_command(const fs::path& scene_path, const std::vector<std::string>& ov
 int run_command(const RunOptions& o) {
   const double t_start = wall_seconds();
   // Everything that can reject the input happens before the output folder is touched.
+  check_out_dir(o.out, "--out");
   std::optional<io::CheckpointCadence> cadence;
   if (!o.checkpoint_every.empty()) cadence = io::parse_checkpoint_every(o.checkpoint_every);
   const scene::Scene sc = scene::load_scene_file(o.scene, o.overrides);
   const auto stones = scene::make_stones(sc);
   const auto sim = make_simulation(sc, stones);
-  fs::create_directories(o.out);
+  make_out_dir(o.out, "--out");
   const io::FolderLock lock(o.out);
   // An earlier run's checkpoints must not be resumed into this run's files.
   fs::remove_all(o.out / "checkpoint");
@@ -301,6 +331,7 @@ int resume_command(const ResumeOptions& o) {
 }
 
 int report_command(const std::vector<fs::path>& dirs, const fs::path& out) {
+  if (!out.empty()) check_out_dir(out, "--out");
   std::vector<render::RunData> runs;
   for (const auto& dir : dirs) {
     if (!fs::exists(dir / "summary.json")) {
@@ -319,7 +350,7 @@ int report_command(const std::vector<fs::path>& dirs, const fs::path& out) {
   }
   if (runs.size() >= 2) {
     const fs::path folder = out.empty() ? dirs.front() : out;
-    fs::create_directories(folder);
+    make_out_dir(folder, "--out");
     const auto res = render::write_comparison(runs, folder);
     std::printf("wrote %s (%.2f s)\n", (folder / "comparison.html").string().c_str(), res.seconds);
   }

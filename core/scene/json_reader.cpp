@@ -111,6 +111,43 @@ void ObjectReader::missing(const std::string& key) const {
   throw InputError(ptr(key), "missing", "this key is required");
 }
 
+void check_nesting(const std::string& text, const std::string& pointer) {
+  int depth = 0, line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+    if (c == '\n') {
+      ++line;
+    } else if (c == '"') {  // a string: skip to its closing quote, past escapes
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\')
+          ++i;
+        else if (text[i] == '\n')
+          ++line;
+      }
+    } else if (c == '/' && next == '/') {
+      while (i < text.size() && text[i] != '\n') ++i;
+      ++line;
+    } else if (c == '/' && next == '*') {
+      for (i += 2;
+           i < text.size() && !(text[i] == '*' && i + 1 < text.size() && text[i + 1] == '/'); ++i) {
+        if (text[i] == '\n') ++line;
+      }
+      ++i;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) {
+        throw InputError(
+            pointer,
+            fmt::format("arrays/objects nested deeper than {} levels (byte {}, line {})",
+                        kMaxNesting, i, line),
+            fmt::format("at most {} levels of nesting (a scene needs 5)", kMaxNesting));
+      }
+    } else if (c == ']' || c == '}') {
+      depth = std::max(0, depth - 1);
+    }
+  }
+}
+
 double read_number(const Json& v, const std::string& pointer, const Range& range) {
   if (!v.is_number()) throw InputError(pointer, render(v), range.describe());
   const double x = v.get<double>();
@@ -118,14 +155,13 @@ double read_number(const Json& v, const std::string& pointer, const Range& range
   return x;
 }
 
-Vec3 read_vec3(const Json& v, const std::string& pointer) {
+Vec3 read_vec3(const Json& v, const std::string& pointer, const Range& range) {
   if (!v.is_array() || v.size() != 3) {
     throw InputError(pointer, render(v), "an array of 3 numbers [x, y, z]");
   }
   Vec3 r;
   for (int i = 0; i < 3; ++i) {
-    r[i] = read_number(v[static_cast<std::size_t>(i)], pointer + "/" + std::to_string(i),
-                       Range::any());
+    r[i] = read_number(v[static_cast<std::size_t>(i)], pointer + "/" + std::to_string(i), range);
   }
   return r;
 }
@@ -178,25 +214,26 @@ std::string ObjectReader::choice(const std::string& key, const std::string& fall
   return s;
 }
 
-Vec3 ObjectReader::vec3(const std::string& key, const Vec3& fallback) const {
-  return given(key) ? read_vec3(j_.at(key), ptr(key)) : fallback;
+Vec3 ObjectReader::vec3(const std::string& key, const Vec3& fallback, const Range& range) const {
+  return given(key) ? read_vec3(j_.at(key), ptr(key), range) : fallback;
 }
 
-Vec3 ObjectReader::vec3(const std::string& key) const {
+Vec3 ObjectReader::vec3(const std::string& key, const Range& range) const {
   if (!given(key)) missing(key);
-  return read_vec3(j_.at(key), ptr(key));
+  return read_vec3(j_.at(key), ptr(key), range);
 }
 
 std::pair<double, double> ObjectReader::interval(const std::string& key,
                                                  std::pair<double, double> fallback) const {
   if (!given(key)) return fallback;
   const Json& v = j_.at(key);
-  const std::string allowed = "an array [min, max] of two numbers with min < max [m]";
+  const std::string allowed = fmt::format(
+      "an array [min, max] of two numbers with min < max, within +-{:g} [m]", limits::kCoordinate);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
     throw InputError(ptr(key), render(v), allowed);
   }
   const double a = v[0].get<double>(), b = v[1].get<double>();
-  if (!std::isfinite(a) || !std::isfinite(b) || !(a < b))
+  if (!limits::coordinate().contains(a) || !limits::coordinate().contains(b) || !(a < b))
     throw InputError(ptr(key), render(v), allowed);
   return {a, b};
 }

@@ -33,6 +33,39 @@ struct Range {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 };
 
+/// Plausible ranges shared by several keys (docs/scene.md "Ranges"): a value outside is an input
+/// mistake (a unit slip, a typo in the exponent), refused before the run instead of run as given.
+namespace limits {
+inline constexpr double kCoordinate = 1.0e7;  ///< |x|, |y|, |z| [m]: UTM northings reach 1e7 m
+inline constexpr double kDepth = 11000.0;     ///< [m]: the deepest ocean (Challenger Deep, 10.9 km)
+inline constexpr double kDiameterMin = 1.0e-3;  ///< [m]: coarse sand; below, riprap is not rock
+inline constexpr double kDiameterMax = 25.0;    ///< [m]: beyond the largest armour units
+inline constexpr double kDensityMin = 500.0;    ///< stone [kg/m^3]: lighter than any rock or slag
+inline constexpr double kDensityMax = 25000.0;  ///< stone [kg/m^3]: above osmium (22 590)
+inline constexpr double kSpeed = 100.0;         ///< stone velocity component [m/s]
+inline constexpr double kSpin = 1000.0;         ///< stone angular velocity component [rad/s]
+inline constexpr double kGravity = 100.0;       ///< gravity component [m/s^2]
+inline constexpr double kTime = 1.0e6;          ///< release and ramp times [s], as time.end
+inline Range coordinate() {
+  return Range::closed(-kCoordinate, kCoordinate, "m");
+}
+inline Range diameter() {
+  return Range::closed(kDiameterMin, kDiameterMax, "m");
+}
+inline Range stone_density() {
+  return Range::closed(kDensityMin, kDensityMax, "kg/m^3");
+}
+inline Range velocity() {
+  return Range::closed(-kSpeed, kSpeed, "m/s");
+}
+inline Range spin() {
+  return Range::closed(-kSpin, kSpin, "rad/s");
+}
+inline Range time() {
+  return Range::closed(0.0, kTime, "s");
+}
+}  // namespace limits
+
 /// Levenshtein distance, for "did you mean".
 std::size_t edit_distance(const std::string& a, const std::string& b);
 /// The nearest of `options` to `word`, or "" when none is close.
@@ -61,9 +94,10 @@ class ObjectReader {
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& options) const;
-  Vec3 vec3(const std::string& key, const Vec3& fallback) const;
-  Vec3 vec3(const std::string& key) const;  ///< required
-  /// [lo, hi] pair with lo < hi.
+  /// Three numbers, each in `range` (errors name the component, e.g. /gravity/2).
+  Vec3 vec3(const std::string& key, const Vec3& fallback, const Range& range = Range::any()) const;
+  Vec3 vec3(const std::string& key, const Range& range = Range::any()) const;  ///< required
+  /// [lo, hi] pair with lo < hi, both within limits::kCoordinate.
   std::pair<double, double> interval(const std::string& key,
                                      std::pair<double, double> fallback) const;
   /// Throws the "missing key" error.
@@ -75,8 +109,16 @@ class ObjectReader {
   std::vector<std::string> allowed_;
 };
 
+/// Deepest nesting of arrays and objects a scene (or a --set value) may have. Real scenes
+/// nest 5 levels; the parser and the JSON value's copy, dump and destruction recurse once per
+/// level, so an unbounded depth ends in a stack overflow instead of an error.
+inline constexpr int kMaxNesting = 64;
+/// Throws InputError at `pointer` when `text` nests arrays/objects deeper than kMaxNesting
+/// (a scan of the text that skips strings and // and /* */ comments, before any parsing).
+void check_nesting(const std::string& text, const std::string& pointer);
+
 /// Number at pointer with range check (for values that are not object members).
 double read_number(const Json& v, const std::string& pointer, const Range& range);
-Vec3 read_vec3(const Json& v, const std::string& pointer);
+Vec3 read_vec3(const Json& v, const std::string& pointer, const Range& range = Range::any());
 
 }  // namespace riprap::scene

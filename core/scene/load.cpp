@@ -25,7 +25,8 @@ void read_top(const ObjectReader& r, Scene& s) {
     }
     s.seed = v.get<std::uint64_t>();
   }
-  s.gravity = r.vec3("gravity", s.gravity);
+  s.gravity =
+      r.vec3("gravity", s.gravity, Range::closed(-limits::kGravity, limits::kGravity, "m/s^2"));
   if (!s.gravity.allFinite()) throw InputError(r.ptr("gravity"), "non-finite", "finite numbers");
 }
 
@@ -37,9 +38,12 @@ void read_water(const ObjectReader& top, Scene& s) {
   }
   const ObjectReader r(top.at("water"), top.ptr("water"),
                        {"depth", "density", "kinematic_viscosity"});
-  s.water.depth = r.number("depth", Range::positive("m"));
-  s.water.density = r.number("density", 1000.0, Range::positive("kg/m^3"));
-  s.water.viscosity = r.number("kinematic_viscosity", 1.0e-6, Range::positive("m^2/s"));
+  s.water.depth = r.number("depth", Range{0.0, limits::kDepth, true, false, "m"});
+  // Fresh water (1000) to saturated brine (about 1200); viscosity from hot water (0.3e-6)
+  // to a thick slurry.
+  s.water.density = r.number("density", 1000.0, Range::closed(900.0, 1300.0, "kg/m^3"));
+  s.water.viscosity =
+      r.number("kinematic_viscosity", 1.0e-6, Range::closed(1.0e-7, 1.0e-3, "m^2/s"));
 }
 
 void read_fluid(const ObjectReader& top, Scene& s) {
@@ -63,7 +67,13 @@ void read_time(const ObjectReader& top, Scene& s) {
   const ObjectReader r(
       top.at("time"), top.ptr("time"),
       {"end", "relaxation_fraction", "max_step", "dem_step", "dem_load_tolerance"});
-  s.contact.dem.time.dem_step = r.number("dem_step", 0.0, Range::non_negative("s"));
+  // 0 = automatic; a fixed step above the Rayleigh time of the smallest stone is refused when
+  // the stones are made (dem::make_dem_model), below 1 ns it could never finish.
+  s.contact.dem.time.dem_step = r.number("dem_step", 0.0, Range::closed(0.0, 1.0, "s"));
+  if (s.contact.dem.time.dem_step > 0.0 && s.contact.dem.time.dem_step < 1e-9) {
+    throw InputError(r.ptr("dem_step"), render(r.at("dem_step")),
+                     "0 (automatic) or a step in [1e-09, 1] [s]");
+  }
   s.contact.dem.time.load_tolerance =
       r.number("dem_load_tolerance", s.contact.dem.time.load_tolerance, Range::closed(0.0, 0.5));
   if (r.given("end")) {
@@ -124,6 +134,7 @@ Scene parse(const Json& j, const std::filesystem::path& base_dir) {
 
 Scene load_scene_text(const std::string& text, const std::vector<std::string>& overrides,
                       const std::filesystem::path& base_dir) {
+  check_nesting(text, "/");  // before the recursive parts of nlohmann-json see it
   Json j;
   try {
     j = Json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);

@@ -18,12 +18,12 @@ coupling::StoneInit read_explicit_stone(const Json& j, const std::string& ptr, c
       {"position", "velocity", "angular_velocity", "diameter", "density", "release_time", "class"});
   coupling::StoneInit st;
   st.id = id;
-  st.position = r.vec3("position");
-  st.velocity = r.vec3("velocity", Vec3::Zero());
-  st.angular_velocity = r.vec3("angular_velocity", Vec3::Zero());
-  st.diameter = r.number("diameter", Range::positive("m"));
-  st.density = r.number("density", s.stones.density, Range::positive("kg/m^3"));
-  st.release_time = r.number("release_time", 0.0, Range::non_negative("s"));
+  st.position = r.vec3("position", limits::coordinate());
+  st.velocity = r.vec3("velocity", Vec3::Zero(), limits::velocity());
+  st.angular_velocity = r.vec3("angular_velocity", Vec3::Zero(), limits::spin());
+  st.diameter = r.number("diameter", limits::diameter());
+  st.density = r.number("density", s.stones.density, limits::stone_density());
+  st.release_time = r.number("release_time", 0.0, limits::time());
   st.cls = r.integer("class", -1, 0, 1000);
   return st;
 }
@@ -121,8 +121,8 @@ void read_barge(const ObjectReader& r, Scene& s) {
   if (!p.is_array() || p.size() != 2) {
     throw InputError(r.ptr("position"), render(p), "[x, y]: the hold's plan centre [m]");
   }
-  const double x = read_number(p[0], r.ptr("position") + "/0", Range::any("m"));
-  const double y = read_number(p[1], r.ptr("position") + "/1", Range::any("m"));
+  const double x = read_number(p[0], r.ptr("position") + "/0", limits::coordinate());
+  const double y = read_number(p[1], r.ptr("position") + "/1", limits::coordinate());
   rel.hold_length = r.number("hold_length", rel.hold_length, Range{0.0, 200.0, true, false, "m"});
   rel.hold_width = r.number("hold_width", rel.hold_width, Range{0.0, 50.0, true, false, "m"});
   rel.hold_height = r.number("hold_height", rel.hold_height, Range{0.0, 20.0, true, false, "m"});
@@ -222,17 +222,18 @@ void read_release(const ObjectReader& top, Scene& s) {
   if (rel.preset == Preset::barge) {
     read_barge(r, s);
   } else {
-    rel.position = r.vec3("position");
+    rel.position = r.vec3("position", limits::coordinate());
   }
-  rel.velocity = r.vec3("velocity", Vec3::Zero());
-  rel.start_time = r.number("start_time", 0.0, Range::non_negative("s"));
-  rel.interval = r.number("interval", -1.0, Range::non_negative("s"));
+  rel.velocity = r.vec3("velocity", Vec3::Zero(), limits::velocity());
+  rel.start_time = r.number("start_time", 0.0, limits::time());
+  rel.interval = r.number("interval", -1.0, Range::closed(0.0, 3600.0, "s"));
   const std::string order = r.choice("order", "random", {"random", "coarse_first", "fine_first"});
   rel.order = order == "coarse_first" ? ReleaseOrder::coarse_first
               : order == "fine_first" ? ReleaseOrder::fine_first
                                       : ReleaseOrder::random;
   rel.solid_fraction = r.number("solid_fraction", 0.35, Range{0.0, 0.4, true, false, ""});
-  if (rel.preset == Preset::grab) rel.capacity = r.number("capacity", Range::positive("m^3"));
+  if (rel.preset == Preset::grab)
+    rel.capacity = r.number("capacity", Range{0.0, 1000.0, true, false, "m^3"});
   rel.heading_deg = r.number("heading_deg", 0.0, Range::closed(-360.0, 360.0, "deg"));
   rel.starboard = r.choice("side", "starboard", {"starboard", "port"}) == "starboard";
   rel.edge_length = r.number("edge_length", 10.0, Range{0.0, 500.0, true, false, "m"});
@@ -248,14 +249,16 @@ void read_release(const ObjectReader& top, Scene& s) {
 
 namespace {
 
-void check_size(const Scene& s, const std::string& ptr, double d, double rho) {
+// d_ptr / rho_ptr: the keys that set the diameter and the density (the deepest at fault).
+void check_size(const Scene& s, const std::string& d_ptr, const std::string& rho_ptr, double d,
+                double rho) {
   if (s.water.present && d >= s.water.depth) {
-    throw InputError(ptr, fmt::format("diameter {:g} m", d),
+    throw InputError(d_ptr, fmt::format("diameter {:g} m", d),
                      fmt::format("stones smaller than the depth ({:g} m)", s.water.depth));
   }
   if (s.water.present && rho <= s.water.density) {
     throw InputError(
-        ptr, fmt::format("density {:g} kg/m^3", rho),
+        rho_ptr, fmt::format("density {:g} kg/m^3", rho),
         fmt::format("stones denser than the water ({:g} kg/m^3): they must sink", s.water.density));
   }
 }
@@ -290,25 +293,46 @@ void cross_check(const ObjectReader& top, const Scene& s) {
     throw InputError(top.ptr("time") + "/end", "\"auto\"",
                      "a fixed end time when gravity does not point at the bed");
   }
+  // Every frame is kept (summary, results.h5, VTK): bound their number, not only the rate.
+  constexpr double kMaxFrames = 1.0e6;
+  if (!s.time.auto_end && s.output.frames_per_second * s.time.end > kMaxFrames) {
+    throw InputError(
+        top.ptr("output") + "/frames_per_second",
+        fmt::format("{:g} frames per second for {:g} s", s.output.frames_per_second, s.time.end),
+        fmt::format("at most {:g} frames in all (frames_per_second x time.end)", kMaxFrames));
+  }
+  // A density not given in a stone or class comes from /stones/density.
+  const Json* stones = top.given("stones") ? &top.at("stones") : nullptr;
+  const auto density_ptr = [&](const Json& j, const std::string& ptr) {
+    return j.contains("density") ? ptr + "/density" : top.ptr("stones") + "/density";
+  };
   if (s.release.preset == Preset::explicit_list) {
+    const Json& list = top.at("release").at("stones");
     for (std::size_t i = 0; i < s.release.stones.size(); ++i) {
       const auto& st = s.release.stones[i];
       const std::string ptr = rel + "/stones/" + std::to_string(i);
-      check_size(s, ptr, st.diameter, st.density);
-      check_place(s, ptr, st.position, 0.5 * st.diameter);
+      check_size(s, ptr + "/diameter", density_ptr(list[i], ptr), st.diameter, st.density);
+      check_place(s, ptr + "/position", st.position, 0.5 * st.diameter);
     }
     return;
   }
   double d_max = 0.0;
+  const std::string grad = top.ptr("stones") + "/gradation";
   if (s.stones.continuous()) {
     d_max = s.stones.gradation.curve.d_max();
-    check_size(s, top.ptr("stones") + "/gradation", d_max, s.stones.gradation.density);
+    const GradationKind k = s.stones.gradation.kind;
+    const std::string d_ptr = k == GradationKind::curve           ? grad + "/d85"
+                              : k == GradationKind::rosin_rammler ? grad + "/rosin_rammler/m50"
+                                                                  : grad + "/class";
+    check_size(s, d_ptr, top.ptr("stones") + "/density", d_max, s.stones.gradation.density);
   }
   for (std::size_t i = 0; i < s.stones.classes.size(); ++i) {
     const auto& c = s.stones.classes[i];
     d_max = std::max(d_max, c.diameter);
-    check_size(s, top.ptr("stones") + "/gradation/table/" + std::to_string(i), c.diameter,
-               c.density);
+    const std::string ptr = grad + "/table/" + std::to_string(i);
+    const Json& cj = stones->at("gradation").at("table").at(i);
+    check_size(s, ptr + (cj.contains("mass") ? "/mass" : "/diameter"), density_ptr(cj, ptr),
+               c.diameter, c.density);
   }
   check_place(s, rel + "/position", s.release.position, 0.5 * d_max);
 }

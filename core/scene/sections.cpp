@@ -15,13 +15,17 @@ namespace {
 GradationClass read_class(const Json& j, const std::string& ptr, double default_density) {
   const ObjectReader r(j, ptr, {"diameter", "mass", "count", "density"});
   GradationClass c;
-  c.density = r.number("density", default_density, Range::positive("kg/m^3"));
+  c.density = r.number("density", default_density, limits::stone_density());
   if (r.given("diameter") == r.given("mass")) {
     throw InputError(ptr, render(j), "exactly one of \"diameter\" [m] or \"mass\" [kg] per class");
   }
   c.diameter = r.given("diameter")
-                   ? r.number("diameter", Range::positive("m"))
+                   ? r.number("diameter", limits::diameter())
                    : sphere_diameter(r.number("mass", Range::positive("kg")) / c.density);
+  if (!limits::diameter().contains(c.diameter)) {
+    throw InputError(r.ptr("mass"), render(r.at("mass")),
+                     "a mass whose sphere-equivalent diameter is " + limits::diameter().describe());
+  }
   c.count = r.integer("count", 1, 1, 10'000'000);
   return c;
 }
@@ -43,9 +47,9 @@ void read_curve(const ObjectReader& g, Scene& s) {
   }
   if (by_d) {
     c.kind = GradationKind::curve;
-    c.d15 = g.number("d15", Range::positive("m"));
-    c.d50 = g.number("d50", Range::positive("m"));
-    c.d85 = g.number("d85", Range::positive("m"));
+    c.d15 = g.number("d15", limits::diameter());
+    c.d50 = g.number("d50", limits::diameter());
+    c.d85 = g.number("d85", limits::diameter());
     if (!(c.d15 < c.d50 && c.d50 < c.d85)) {
       throw InputError(g.ptr("d50"),
                        fmt::format("d15 {:g}, d50 {:g}, d85 {:g} m", c.d15, c.d50, c.d85),
@@ -54,7 +58,7 @@ void read_curve(const ObjectReader& g, Scene& s) {
   } else if (g.given("rosin_rammler")) {
     c.kind = GradationKind::rosin_rammler;
     const ObjectReader r(g.at("rosin_rammler"), g.ptr("rosin_rammler"), {"m50", "n", "m85_m15"});
-    c.m50 = r.number("m50", Range::positive("kg"));
+    c.m50 = r.number("m50", Range{0.0, 1.0e6, true, false, "kg"});
     if (r.given("n") == r.given("m85_m15")) {
       throw InputError(r.pointer(), r.given("n") ? "both n and m85_m15" : "neither n nor m85_m15",
                        "exactly one of \"n\" (n_RRM) or \"m85_m15\" (grading width M85/M15)");
@@ -85,7 +89,7 @@ void read_curve(const ObjectReader& g, Scene& s) {
   if (g.given("total_mass") && g.given("count")) {
     throw InputError(g.ptr("count"), "both total_mass and count", "one of them");
   }
-  c.total_mass = g.number("total_mass", 0.0, Range::positive("kg"));
+  c.total_mass = g.number("total_mass", 0.0, Range{0.0, 1.0e9, true, false, "kg"});
   c.count = g.integer("count", 0, 1, 2'000'000);
   finish_gradation(c);
 }
@@ -95,7 +99,7 @@ void read_curve(const ObjectReader& g, Scene& s) {
 void read_stones(const ObjectReader& top, Scene& s) {
   if (!top.given("stones")) return;
   const ObjectReader r(top.at("stones"), top.ptr("stones"), {"density", "sphericity", "gradation"});
-  s.stones.density = r.number("density", s.stones.density, Range::positive("kg/m^3"));
+  s.stones.density = r.number("density", s.stones.density, limits::stone_density());
   s.stones.sphericity = r.number("sphericity", 1.0, Range{0.1, 1.0, false, false, ""});
   if (!r.given("gradation")) return;
   const ObjectReader g(
@@ -133,9 +137,9 @@ void read_current(const ObjectReader& top, Scene& s) {
   c.mean_speed_given = r.given("mean_speed");
   c.mean_speed = r.number("mean_speed", 0.0, Range::closed(0.0, 20.0, "m/s"));
   c.direction_deg = r.number("direction_deg", 0.0, Range::closed(-360.0, 360.0, "deg"));
-  c.bed_roughness = r.number("bed_roughness", 0.1, Range::positive("m"));
+  c.bed_roughness = r.number("bed_roughness", 0.1, Range{0.0, 10.0, true, false, "m"});
   c.exponent = r.number("exponent", 7.0, Range::closed(1.0, 50.0));
-  c.ramp_time = r.number("ramp_time", 0.0, Range::non_negative("s"));
+  c.ramp_time = r.number("ramp_time", 0.0, limits::time());
   s.bed_layer = r.choice("bed_layer", "log", {"log", "none"}) == "log";
   const bool log_law = c.profile == fluid::ProfileKind::log ||
                        (c.profile == fluid::ProfileKind::uniform && s.bed_layer);
@@ -156,7 +160,7 @@ void read_current(const ObjectReader& top, Scene& s) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     const std::string ptr = r.ptr("table") + "/" + std::to_string(i);
     if (!t[i].is_array() || t[i].size() != 2) throw InputError(ptr, render(t[i]), allowed);
-    const double z = read_number(t[i][0], ptr + "/0", Range::non_negative("m"));
+    const double z = read_number(t[i][0], ptr + "/0", Range::closed(0.0, limits::kDepth, "m"));
     const double u = read_number(t[i][1], ptr + "/1", Range::closed(-20.0, 20.0, "m/s"));
     if (!c.table.empty() && z <= c.table.back().first) throw InputError(ptr, render(t[i]), allowed);
     c.table.emplace_back(z, u);
@@ -170,7 +174,7 @@ void read_bed(const ObjectReader& top, Scene& s) {
                        {"type", "slope_deg", "dip_direction_deg", "origin", "file", "friction"});
   const bool plane = r.choice("type", "plane", {"plane", "heightmap"}) == "plane";
   b.kind = plane ? BedKind::plane : BedKind::heightmap;
-  if (r.given("friction")) b.friction = r.number("friction", Range::non_negative());
+  if (r.given("friction")) b.friction = r.number("friction", Range::closed(0.0, 3.0));
   for (const char* k : plane
                            ? std::vector<const char*>{"file"}
                            : std::vector<const char*>{"slope_deg", "dip_direction_deg", "origin"}) {
@@ -183,7 +187,7 @@ void read_bed(const ObjectReader& top, Scene& s) {
   if (plane) {
     b.slope_deg = r.number("slope_deg", 0.0, Range{0.0, 60.0, false, true, "deg"});
     b.dip_direction_deg = r.number("dip_direction_deg", 0.0, Range::closed(-360.0, 360.0, "deg"));
-    b.origin = r.vec3("origin", Vec3::Zero());
+    b.origin = r.vec3("origin", Vec3::Zero(), limits::coordinate());
     s.bed_slope_deg = b.slope_deg;
     b.surface = sloped_plane(b.origin, b.slope_deg, b.dip_direction_deg);
     return;
@@ -200,11 +204,13 @@ void read_material(const ObjectReader& top, Scene& s) {
       top.at("material"), top.ptr("material"),
       {"youngs_modulus", "poisson_ratio", "restitution", "friction", "rolling_friction"});
   MaterialSpec& m = s.material;
-  m.youngs_modulus = r.number("youngs_modulus", m.youngs_modulus, Range::positive("Pa"));
+  // Soft rubber (1e5) to diamond (1.2e12); quarry rock is 1e10-1e11.
+  m.youngs_modulus =
+      r.number("youngs_modulus", m.youngs_modulus, Range::closed(1.0e5, 1.2e12, "Pa"));
   m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio, Range{-1.0, 0.5, true, true, ""});
   m.restitution = r.number("restitution", m.restitution, Range{0.0, 1.0, true, false, ""});
-  m.friction = r.number("friction", m.friction, Range::non_negative());
-  m.rolling_friction = r.number("rolling_friction", m.rolling_friction, Range::non_negative());
+  m.friction = r.number("friction", m.friction, Range::closed(0.0, 3.0));
+  m.rolling_friction = r.number("rolling_friction", m.rolling_friction, Range::closed(0.0, 1.0));
 }
 
 void read_contact(const ObjectReader& top, Scene& s) {
@@ -279,8 +285,8 @@ void read_design(const ObjectReader& top, Scene& s) {
     if (!a[i].is_array() || a[i].size() != 2 || !a[i][0].is_number() || !a[i][1].is_number()) {
       throw InputError(pi, a[i].dump(), "a point [x, y] of two numbers in metres");
     }
-    const double x = a[i][0].get<double>(), y = a[i][1].get<double>();
-    if (!std::isfinite(x) || !std::isfinite(y)) throw InputError(pi, a[i].dump(), "finite numbers");
+    const double x = read_number(a[i][0], pi + "/0", limits::coordinate());
+    const double y = read_number(a[i][1], pi + "/1", limits::coordinate());
     s.design.area.push_back({x, y});
   }
   // Shoelace area: a polygon folded flat (collinear points) has none to land in.

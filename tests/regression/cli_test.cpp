@@ -82,6 +82,44 @@ TEST(Cli, BrokenScenesExitTwoNamingTheKeyAndWriteNothing) {
   EXPECT_GE(n, 10);
 }
 
+TEST(Cli, SceneNestedOneHundredThousandLevelsIsAnInputErrorNotACrash) {
+  // Found by hand: such a scene overflowed the stack in the JSON parser (exit 139). The depth
+  // is now limited before parsing, in the file and in --set values alike.
+  const fs::path dir = scratch("deep");
+  fs::create_directories(dir);
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const fs::path scene = dir / "deep.json";
+  std::ofstream(scene) << "{\"water\": " << deep << "}";
+  for (const std::string& cmd :
+       {"check " + scene.string(), "run " + scene.string() + " --out " + (dir / "out").string(),
+        "check " + (kSource / "samples/single-stone.json").string() +
+            " --set 'water=" + std::string(100000, '[') + "'"}) {
+    const Result r = sh(cmd);
+    EXPECT_EQ(r.code, 2) << r.output.substr(0, 300);
+    EXPECT_NE(r.output.find("nested deeper than 64 levels"), std::string::npos)
+        << r.output.substr(0, 300);
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, OutputFolderThatIsAFileIsAUsageError) {
+  // Found by hand: --out naming an existing file ended as "internal failure" (exit 1).
+  const fs::path dir = scratch("outfile");
+  fs::create_directories(dir);
+  const fs::path file = dir / "a_file";
+  std::ofstream(file) << "not a folder\n";
+  const std::string scene = (kSource / "samples/single-stone.json").string();
+  for (const fs::path& out : {file, file / "sub"}) {
+    const Result r = sh("run " + scene + " --out " + out.string() + " --quiet");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("--out: " + out.string()), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("internal failure"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(slurp(file), "not a folder\n");
+  fs::remove_all(dir);
+}
+
 Json run_sample(const std::string& sample, const fs::path& out, const std::string& extra = "") {
   const Result r = sh("run " + (kSource / "samples" / sample).string() + " --out " + out.string() +
                       " --quiet " + extra);
