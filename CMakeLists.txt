@@ -13,6 +13,23 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(RIPRAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RIPRAP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# Checking builds, off by default (scripts/sanitize, scripts/fuzz): AddressSanitizer +
+# UndefinedBehaviorSanitizer on everything; RIPRAP_FUZZ adds libFuzzer coverage (clang only) and
+# the fuzz_scene target (tests/fuzz).
+option(RIPRAP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(RIPRAP_FUZZ "Build the libFuzzer targets (clang; implies RIPRAP_SANITIZE)" OFF)
+if(RIPRAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RIPRAP_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang cmake ...")
+  endif()
+  set(RIPRAP_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(RIPRAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

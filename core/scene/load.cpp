@@ -141,6 +141,8 @@ Scene load_scene_text(const std::string& text, const std::vector<std::string>& o
   } catch (const Json::parse_error& e) {
     throw InputError("/", fmt::format("invalid JSON (byte {})", e.byte),
                      std::string("well-formed JSON with optional // comments: ") + e.what());
+  } catch (const Json::exception& e) {  // e.g. out_of_range 406: a number beyond double (1e400)
+    throw InputError("/", "invalid JSON", std::string("numbers within double range: ") + e.what());
   }
   for (const auto& o : overrides) apply_override(j, o);
   return parse(j, base_dir);
