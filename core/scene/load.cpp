@@ -145,6 +145,12 @@ Scene load_scene_text(const std::string& text, const std::vector<std::string>& o
     throw InputError("/", "invalid JSON", std::string("numbers within double range: ") + e.what());
   }
   for (const auto& o : overrides) apply_override(j, o);
+  try {  // strings are parsed as bytes; writing the scene back (resolved_json, messages) needs
+         // UTF-8
+    (void)j.dump();
+  } catch (const Json::type_error& e) {
+    throw InputError("/", "a string that is not UTF-8", std::string("UTF-8 text: ") + e.what());
+  }
   return parse(j, base_dir);
 }
 

@@ -103,6 +103,15 @@ TEST(Cli, SceneNestedOneHundredThousandLevelsIsAnInputErrorNotACrash) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, SetValueThatIsNotUtf8IsAnInputError) {
+  // Found by the fuzzer (tests/fuzz): a --set value that is not JSON becomes a string as given;
+  // bytes that are not UTF-8 then made writing the scene back throw (internal failure, exit 1).
+  const Result r = sh("check " + (kSource / "samples/single-stone.json").string() +
+                      " --set \"name=$(printf 'caf\\351')\"");  // Latin-1 e-acute
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("not UTF-8"), std::string::npos) << r.output;
+}
+
 TEST(Cli, OutputFolderThatIsAFileIsAUsageError) {
   // Found by hand: --out naming an existing file ended as "internal failure" (exit 1).
   const fs::path dir = scratch("outfile");

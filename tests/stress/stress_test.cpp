@@ -213,9 +213,11 @@ TEST(Stress, DemStepAboveTheStabilityLimitIsRefusedAndJustBelowItRunsOrStopsName
   ASSERT_TRUE(std::regex_search(above.output, m, std::regex("<= ([0-9.e+-]+) s \\(Rayleigh")))
       << above.output;
   const double limit = std::stod(m[1]);
-  RunOutput near =
-      run_scene("bed_impact_10ms.json", "--set time.dem_step=" + std::to_string(0.95 * limit));
-  if (near.code == 0) {  // stable: then the same physics checks hold
+  char step[32];
+  std::snprintf(step, sizeof step, "%.6g", 0.95 * limit);
+  RunOutput near = run_scene("bed_impact_10ms.json", std::string("--set time.dem_step=") + step);
+  EXPECT_NE(near.code, 2) << near.output;  // below the limit: accepted
+  if (near.code == 0) {                    // stable: then the same physics checks hold
     expect_finite_outputs(near);
     expect_above_bed(near.h, 0.05);
     expect_energy_never_rises(dry_energy(near.h));
@@ -227,6 +229,20 @@ TEST(Stress, DemStepAboveTheStabilityLimitIsRefusedAndJustBelowItRunsOrStopsName
     EXPECT_NE(status.find("stone "), std::string::npos) << status;
   }
   fs::remove_all(near.dir);
+}
+
+TEST(Stress, ARunThatNeverSettlesIsStoppedByAGuardThatNamesItselfAndTheStone) {
+  const RunOutput r = run_scene("rolling_forever.json");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("numerical guard 'time cap'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fastest: stone "), std::string::npos) << r.output;
+  const std::string status = slurp(r.dir / "status.json");
+  EXPECT_NE(status.find("\"failed\""), std::string::npos) << status;
+  EXPECT_NE(status.find("time cap"), std::string::npos) << status;
+  // Nothing half-written under a final name (docs/outputs.md).
+  EXPECT_FALSE(fs::exists(r.dir / "summary.json"));
+  EXPECT_FALSE(fs::exists(r.dir / "results.h5"));
+  fs::remove_all(r.dir);
 }
 
 TEST(Stress, StonesFromTwoCentimetresToTwoMetresInAFourMetrePerSecondCurrent) {
