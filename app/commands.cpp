@@ -106,8 +106,8 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
         sc.material.rolling_friction,
         sc.contact.automatic ? " (auto: the scene's stones can meet)" : "",
         dem.sleep.enabled ? ", stones at rest sleep until hit" : "",
-        sim.model().bed_layer ? ", stones on the bed feel the rough-bed log law of the uniform "
-                                "current's depth mean"
+        sim.model().bed_layer ? ", every stone feels the uniform current above a rough-bed "
+                                "log-law wall layer (same depth mean)"
                               : "");
   } else if (sc.contact.automatic) {
     fid.contacts += " (auto: a single stone cannot meet another)";

@@ -65,7 +65,7 @@ bool OneWaySimulation::near_bed(std::size_t i) const {
 
 // Loads of equation (1) of one_way.hpp for the DEM: weight, buoyancy and the current's pressure
 // gradient as an explicit force, drag as beta (u - v) (integrated exactly by the DEM), added
-// mass as inertia. A stone on the bed or the deposit feels the near-bed current.
+// mass as inertia. Every stone feels the same current field, on the bed or not.
 dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, const Vec3& v,
                                                double t) const {
   const OneWayModel& m = model_;
@@ -76,11 +76,10 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
     return l;
   }
   const double rho = m.water.density, vol = sphere_volume(2.0 * p_.radius[i]);
-  const bool bed = near_bed(i);
-  const Vec3 u = bed ? near_bed_velocity(m, x, t) : current_velocity(m, x, t);
-  const Vec3 dudt = bed ? near_bed_acceleration(m, x, t) : current_acceleration(m, x, t);
-  l.drag_coeff =
-      drag_beta(m.drag, {2.0 * p_.radius[i], (u - v).norm(), rho, m.water.viscosity, 1.0});
+  const Vec3 u = current_velocity(m, x, t);  // one field for every stone (one_way.hpp)
+  const Vec3 dudt = current_acceleration(m, x, t);
+  l.drag_coeff = drag_beta(m.drag, {2.0 * p_.radius[i], (u - v).norm(), rho, m.water.viscosity, 1.0,
+                                    m.drag_clamps.get()});
   l.fluid_velocity = u;
   l.added_mass = m.added_mass * rho * vol;
   l.force = (mass - rho * vol) * m.gravity + (1.0 + m.added_mass) * rho * vol * dudt;

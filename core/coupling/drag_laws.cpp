@@ -160,7 +160,20 @@ double beta_factor(const DragLaw& law, double re, double eps) {
 
 }  // namespace
 
+double drag_fluid_fraction_floor(const DragLaw& law) {
+  if (std::holds_alternative<KochHillCfdem>(law)) return 0.4;
+  if (std::holds_alternative<DiFelice>(law)) return 0.3;
+  return 0.0;
+}
+
 double drag_beta(const DragLaw& law, const DragInput& in) {
+  if (in.clamps != nullptr) {
+    const bool uses_eps = std::holds_alternative<KochHillCfdem>(law) ||
+                          std::holds_alternative<DiFelice>(law) ||
+                          std::holds_alternative<BenyahiaHkl>(law);
+    if (uses_eps && in.eps < drag_fluid_fraction_floor(law)) ++in.clamps->below;
+    if (uses_eps && in.eps > 1.0) ++in.clamps->above;
+  }
   const double mu = in.fluid_density * in.viscosity;
   const double re = in.slip_speed * in.diameter / in.viscosity;
   return 3.0 * kPi * mu * in.diameter * beta_factor(law, re, in.eps);

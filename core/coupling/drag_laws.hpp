@@ -8,6 +8,8 @@
 // so C_D is what each law defines. All C_D refer to the projected area pi d^2/4 of the
 // volume-equivalent sphere. References and valid ranges per law below; ORACLES.md 4.1-4.5 has the
 // formulas as coded in MFIX/CFDEM and tables of values that the tests check.
+#include <atomic>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -52,13 +54,28 @@ struct Stokes {};
 using DragLaw = std::variant<SchillerNaumann, KochHillCfdem, BenyahiaHkl, DiFelice,
                              HaiderLevenspiel, Ganser, BrownLawler, Cheng, Stokes>;
 
-struct DragInput {
-  double diameter;       ///< volume-equivalent diameter d [m]
-  double slip_speed;     ///< |u_f - v| [m/s]
-  double fluid_density;  ///< rho [kg/m^3]
-  double viscosity;      ///< kinematic nu [m^2/s]
-  double eps = 1.0;      ///< fluid fraction seen by the stone (1 = isolated)
+/// Counts of drag evaluations whose fluid fraction lay outside the law's range and was clamped
+/// (Koch-Hill CFDEM to [0.4, 1], Di Felice to [0.3, 1], Benyahia-HKL to phi in [1e-10, 1]; the
+/// single-sphere laws ignore eps). Thread-safe; the caller owns it (the run loop, the two-way
+/// coupling) and reports it.
+struct DragClamps {
+  std::atomic<std::int64_t> below{0};  ///< eps below the law's floor (raised to the floor)
+  std::atomic<std::int64_t> above{0};  ///< eps above 1 (lowered to 1)
+  std::int64_t total() const { return below.load() + above.load(); }
 };
+
+struct DragInput {
+  double diameter;               ///< volume-equivalent diameter d [m]
+  double slip_speed;             ///< |u_f - v| [m/s]
+  double fluid_density;          ///< rho [kg/m^3]
+  double viscosity;              ///< kinematic nu [m^2/s]
+  double eps = 1.0;              ///< fluid fraction seen by the stone (1 = isolated)
+  DragClamps* clamps = nullptr;  ///< counts clamped eps when set
+};
+
+/// The fluid fraction range the law accepts unclamped, [floor, 1] (floor 0 for laws that take
+/// any eps in (0, 1] or ignore it).
+double drag_fluid_fraction_floor(const DragLaw& law);
 
 /// Implicit drag coefficient beta [kg/s] of one stone.
 double drag_beta(const DragLaw& law, const DragInput& in);

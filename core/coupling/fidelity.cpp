@@ -109,7 +109,7 @@ namespace {
 
 struct ClassAcc {
   std::size_t n = 0;
-  double d = 0.0, w = 0.0, volume = 0.0, reduced_gravity = 0.0, a3 = 0.0;
+  double d = 0.0, w = 0.0, volume = 0.0, reduced_gravity = 0.0;
 };
 
 // Plan extent of the release points along their principal axes (length >= width), stones'

@@ -87,29 +87,6 @@ bool mapped_point(const OneWayModel& m, const Vec3& x, Vec3& mapped) {
 
 }  // namespace
 
-Vec3 current_velocity(const OneWayModel& m, const Vec3& x, double t) {
-  Vec3 p;
-  return mapped_point(m, x, p) ? m.current.velocity(p, t) : Vec3::Zero();
-}
-
-Vec3 current_acceleration(const OneWayModel& m, const Vec3& x, double t) {
-  Vec3 p;
-  return mapped_point(m, x, p) ? m.current.acceleration(p, t) : Vec3::Zero();
-}
-
-Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
-                        const Vec3& v, double t) {
-  if (!submerged) return m.gravity;
-  const double vol = sphere_volume(b.diameter);
-  const double rho = m.water.density;
-  const Vec3 ur = current_velocity(m, x, t) - v;
-  const double beta = drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0});
-  const Vec3 dudt = current_acceleration(m, x, t);
-  const double m_eff = b.mass + m.added_mass * rho * vol;
-  return ((b.mass - rho * vol) * m.gravity + beta * ur + (1.0 + m.added_mass) * rho * vol * dudt) /
-         m_eff;
-}
-
 namespace {
 
 // Ratio of the bed layer's speed to the profile's at the stone's height in its (mapped) column.
@@ -125,12 +102,51 @@ double near_bed_factor(const OneWayModel& m, const Vec3& x) {
 
 }  // namespace
 
+double bed_layer_depth_mean(const OneWayModel& m) {
+  if (!m.bed_layer) return 1.0;
+  constexpr int kN = 4000;
+  const double h = m.water.depth;
+  double mean = 0.0;
+  for (int i = 0; i < kN; ++i) {
+    const double s0 = static_cast<double>(i) / kN, s1 = static_cast<double>(i + 1) / kN;
+    const double z0 = h * s0 * s0, z1 = h * s1 * s1;  // graded toward the bed (log law)
+    mean += (z1 - z0) * near_bed_factor(m, Vec3(0.0, 0.0, 0.5 * (z0 + z1))) / h;
+  }
+  return mean;
+}
+
+Vec3 current_velocity(const OneWayModel& m, const Vec3& x, double t) {
+  Vec3 p;
+  if (!mapped_point(m, x, p)) return Vec3::Zero();
+  return (near_bed_factor(m, x) / m.bed_layer_mean) * m.current.velocity(p, t);
+}
+
+Vec3 current_acceleration(const OneWayModel& m, const Vec3& x, double t) {
+  Vec3 p;
+  if (!mapped_point(m, x, p)) return Vec3::Zero();
+  return (near_bed_factor(m, x) / m.bed_layer_mean) * m.current.acceleration(p, t);
+}
+
+Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
+                        const Vec3& v, double t) {
+  if (!submerged) return m.gravity;
+  const double vol = sphere_volume(b.diameter);
+  const double rho = m.water.density;
+  const Vec3 ur = current_velocity(m, x, t) - v;
+  const double beta =
+      drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
+  const Vec3 dudt = current_acceleration(m, x, t);
+  const double m_eff = b.mass + m.added_mass * rho * vol;
+  return ((b.mass - rho * vol) * m.gravity + beta * ur + (1.0 + m.added_mass) * rho * vol * dudt) /
+         m_eff;
+}
+
 Vec3 near_bed_velocity(const OneWayModel& m, const Vec3& x, double t) {
-  return near_bed_factor(m, x) * current_velocity(m, x, t);
+  return current_velocity(m, x, t);
 }
 
 Vec3 near_bed_acceleration(const OneWayModel& m, const Vec3& x, double t) {
-  return near_bed_factor(m, x) * current_acceleration(m, x, t);
+  return current_acceleration(m, x, t);
 }
 
 Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Vec3& x,
@@ -140,7 +156,8 @@ Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Ve
   const Vec3 u = near_bed ? near_bed_velocity(m, x, t) : current_velocity(m, x, t);
   const Vec3 dudt = near_bed ? near_bed_acceleration(m, x, t) : current_acceleration(m, x, t);
   const Vec3 ur = u - v;
-  const double beta = drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0});
+  const double beta =
+      drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
   return -rho * vol * m.gravity + beta * ur + (1.0 + m.added_mass) * rho * vol * dudt;
 }
 
@@ -149,7 +166,8 @@ double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged,
   if (!submerged) return std::numeric_limits<double>::infinity();
   const double rho = m.water.density;
   const double slip = (current_velocity(m, x, t) - v).norm();
-  const double beta = drag_beta(m.drag, {b.diameter, slip, rho, m.water.viscosity, 1.0});
+  const double beta =
+      drag_beta(m.drag, {b.diameter, slip, rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
   return (b.mass + m.added_mass * rho * sphere_volume(b.diameter)) / beta;
 }
 
@@ -157,7 +175,9 @@ double terminal_speed(const OneWayModel& m, const StoneBody& b) {
   const double rho = m.water.density;
   const double weight = (b.mass - rho * sphere_volume(b.diameter)) * m.gravity.norm();
   auto excess = [&](double w) {
-    return drag_beta(m.drag, {b.diameter, w, rho, m.water.viscosity, 1.0}) * w - weight;
+    return drag_beta(m.drag, {b.diameter, w, rho, m.water.viscosity, 1.0, m.drag_clamps.get()}) *
+               w -
+           weight;
   };
   double lo = 0.0, hi = 1.0;
   for (int it = 0; excess(hi) < 0.0; ++it) {

@@ -19,6 +19,7 @@
 // bed surface along its normal: z = r over a flat bed; for a heightmap the closest-point distance
 // of common/bed_surface.hpp). Without contact mechanics the stone stops there (bed model "stop").
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -55,18 +56,31 @@ struct OneWayModel {
   Box2 domain;
   double bed_z = 0.0;  ///< reference bed height (the flat bed; output files) [m]
   BedSurface bed;      ///< the bed the stones land on (flat z = 0 by default)
-  /// Near-bed layer for stones that rest on or roll over the bed or the deposit (contacts only;
-  /// see near_bed_velocity). Set for a uniform current: the rough-bed log law of the same depth
-  /// mean and bed roughness. Unset: such stones feel the profile itself.
+  /// Wall layer under a uniform current (see near_bed_velocity): the rough-bed log law of the
+  /// same depth mean and bed roughness. Unset: the profile itself, down to the bed.
   std::optional<fluid::Current> bed_layer;
+  /// Depth mean of min(1, u_log/U) over the column (bed_layer_depth_mean), so the field with
+  /// the wall layer keeps the depth mean U; 1 without a bed layer.
+  double bed_layer_mean = 1.0;
+  /// Counts drag evaluations whose fluid fraction was clamped (drag_laws.hpp); shared by copies
+  /// of the model. One-way stones are isolated (eps = 1), so it stays 0 until two-way passes
+  /// grid values.
+  std::shared_ptr<DragClamps> drag_clamps = std::make_shared<DragClamps>();
 };
 
-/// The current at x over this model's bed: the profile (a function of the height above the bed
+/// (1/H) integral_0^H min(1, u_log(z)/u_profile(z)) dz of m.bed_layer over the flat column
+/// (midpoint rule on 4000 cells graded toward the bed; 1 without a bed layer).
+double bed_layer_depth_mean(const OneWayModel& m);
+
+/// The current at x over this model's bed, the one field every stone feels (sinking, landed or
+/// rolling): the profile (a function of the height above the bed
 /// over a column of depth H) is stretched over the local water column,
 ///   u(x, y, z) = u_profile(H (z - z_b) / (H_s - z_b)),  z_b = bed height under (x, y),
 /// H_s = the surface height (water depth), H = the profile's depth (the same), so the depth mean
 /// is U over every column and the profile starts at the local bed (sigma coordinates). Over a
 /// flat bed at z = 0 this is the profile itself; where the bed is above the surface: no current.
+/// With m.bed_layer (a uniform profile) the field is the uniform speed above the log law's wall
+/// layer, scaled to keep the depth mean: u = U min(1, u_log(z)/U) / bed_layer_mean.
 Vec3 current_velocity(const OneWayModel& m, const Vec3& x, double t);
 /// Du/Dt of the same field (the ramp only; the profiles are steady in space along streamlines).
 Vec3 current_acceleration(const OneWayModel& m, const Vec3& x, double t);
@@ -103,12 +117,12 @@ struct StoneBody {
   double mass;      ///< [kg]
 };
 
-/// Current at a stone that touches the bed or the deposit. A uniform profile describes the flow
-/// above the bed's wall layer; a stone lying on the bed sits inside that layer, where the velocity
-/// follows the law of the wall over a rough bed (Nikuradse 1933; Keulegan 1938), with u* fixed by
-/// the depth mean U: u(z) = (u*/kappa) ln(z/z0), z0 = k_s/30, U = (u*/kappa)(ln(H/z0) - 1 + z0/H)
-/// (fluid/current.hpp, profile "log"). The stone feels min(1, u_log(z)/u_profile(z)) times the
-/// profile's velocity at its centre height z. Without m.bed_layer: the profile's velocity.
+/// The wall layer of a uniform current (m.bed_layer). A uniform profile describes the flow above
+/// the bed's wall layer; near the bed the velocity follows the law of the wall over a rough bed
+/// (Nikuradse 1933; Keulegan 1938), with u* fixed by the depth mean U: u(z) = (u*/kappa)
+/// ln(z/z0), z0 = k_s/30, U = (u*/kappa)(ln(H/z0) - 1 + z0/H) (fluid/current.hpp, profile "log").
+/// Every stone, sinking or on the bed, feels the same field (current_velocity): the same point
+/// never sees two velocities. This is that field (kept for callers that name the near-bed one).
 Vec3 near_bed_velocity(const OneWayModel& m, const Vec3& x, double t);
 /// Du/Dt of the same near-bed field (the ramp scales both alike).
 Vec3 near_bed_acceleration(const OneWayModel& m, const Vec3& x, double t);

@@ -1,5 +1,6 @@
 #include "io/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -232,7 +233,14 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
     for (int k = 0; k < kSamples; ++k) {
       const double zk = sc.water.depth * k / (kSamples - 1.0);
       z.push_back(zk);
-      u.push_back(current.speed(zk));
+      // The field every stone feels: with a bed layer, uniform above the wall layer.
+      const auto& model = sim.model();
+      const double outer = current.speed(zk);
+      const double f =
+          model.bed_layer && outer > 0.0
+              ? std::clamp(model.bed_layer->speed(zk) / outer, 0.0, 1.0) / model.bed_layer_mean
+              : 1.0;
+      u.push_back(f * outer);
     }
     s["current"]["profile_samples"] = {{"z", z}, {"speed", u}};
   }
@@ -333,6 +341,15 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
     run["time_stepping"] = {{"integrator", "rk4, per-stone step from the drag relaxation time"},
                             {"relaxation_fraction", sc.time.relaxation_fraction},
                             {"max_step", sc.time.max_step}};
+  }
+  {
+    const coupling::DragClamps& dc = *sim.model().drag_clamps;
+    run["drag_clamps"] = {
+        {"fluid_fraction_below_floor", dc.below.load()},
+        {"fluid_fraction_above_one", dc.above.load()},
+        {"floor", coupling::drag_fluid_fraction_floor(sim.model().drag)},
+        {"meaning",
+         "drag evaluations whose fluid fraction lay outside the law's range and was clamped"}};
   }
   run["steps"] = sim.steps();
   run["frames"] = sim.frames().size();

@@ -21,6 +21,7 @@ coupling::OneWayModel make_one_way_model(const Scene& s) {
     fluid::CurrentSpec bed = s.current;
     bed.profile = fluid::ProfileKind::log;
     m.bed_layer = fluid::Current(bed, s.water.depth);
+    m.bed_layer_mean = coupling::bed_layer_depth_mean(m);
   }
   return m;
 }

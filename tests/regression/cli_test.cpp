@@ -244,7 +244,7 @@ std::vector<double> practice_k(const std::string& set) {
   const fs::path dir = scratch("practice_k");
   fs::create_directories(dir);
   std::ofstream(dir / "rock.json") << R"({"water": {"depth": 15.0},
-    "current": {"profile": "uniform", "mean_speed": 2.0},
+    "current": {"profile": "uniform", "mean_speed": 2.0, "bed_layer": "none"},
     "stones": {"gradation": {"table": [{"mass": 5, "count": 2}, {"mass": 50, "count": 2},
                                        {"mass": 279, "count": 2}]}},
     "release": {"preset": "point", "position": [0, 0, 14.8]},

@@ -92,7 +92,7 @@ std::string small_throw(const std::string& end, bool sleep) {
   return R"({"seed": 3, "water": {"depth": 4.0},
     "current": {"profile": "uniform", "mean_speed": 1.5},
     "domain": {"x": [-2, 20], "y": [-5, 5]},
-    "stones": {"gradation": {"table": [{"diameter": 0.25, "count": 24},
+    "stones": {"shape": "sphere", "gradation": {"table": [{"diameter": 0.25, "count": 24},
                                        {"diameter": 0.4, "count": 8}]}},
     "release": {"preset": "bag", "position": [0, 0, 3.4], "solid_fraction": 0.3},
     "contact": {"sleep": )" +
@@ -168,6 +168,7 @@ std::string stone_on_bed(double u, const std::string& bed_layer) {
   return R"({"water": {"depth": 5.0},
     "current": {"profile": "uniform", "mean_speed": )" +
          std::to_string(u) + R"(, "bed_layer": ")" + bed_layer + R"("},
+    "stones": {"shape": "sphere"},
     "domain": {"x": [-20, 20], "y": [-20, 20]}, "time": {"end": 4},
     "contact": {"model": "hertz_mindlin"},
     "output": {"vtk": false, "hdf5": false, "report": false},
@@ -185,7 +186,12 @@ TEST(ContactCli, StoneOnTheBedRollsOnlyAboveTheRollingResistanceThreshold) {
   const double H = 5.0, z0 = 0.1 / 30.0, kPi = 3.14159265358979;
   const double w = (rho_s - rho) * g * kPi * d * d * d / 6.0;
   const double u_c = std::sqrt(mu_r * w / (0.5 * rho * 0.44 * kPi * r * r));
-  const double U_c = u_c * (std::log(H / z0) - 1.0 + z0 / H) / std::log(r / z0);  // 2.01 m/s
+  // Every stone feels one field: the uniform speed above the wall layer, min(U, u_log), scaled
+  // by 1/f to keep the depth mean U, where f = (1/H) integral_0^H min(1, ln(z/z0)/A) dz
+  // = 1 - z0 e^A / (A H), A = ln(H/z0) - 1 + z0/H (closed form of the integral).
+  const double a = std::log(H / z0) - 1.0 + z0 / H;
+  const double f = 1.0 - z0 * std::exp(a) / (a * H);
+  const double U_c = u_c * f * a / std::log(r / z0);  // 1.90 m/s
   const auto travel = [&](double u, const char* layer) {
     const Json s = run_scene("bed", stone_on_bed(u, layer));
     EXPECT_EQ(s["run"]["exited"], 0);

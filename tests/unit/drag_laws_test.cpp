@@ -119,3 +119,31 @@ TEST(DragLaws, TableNamesRoundTrip) {
 
 }  // namespace
 }  // namespace riprap::coupling
+
+namespace riprap::coupling {
+namespace {
+
+TEST(DragLaws, ClampedFluidFractionsAreCounted) {
+  // CFDEM clamps the fluid fraction it interpolates to [0.4, 1] (KochHillDrag) and [0.3, 1]
+  // (DiFeliceDrag); the clamp changes nothing below the floor, so each use is counted.
+  DragClamps c;
+  const auto beta = [&](const DragLaw& law, double eps) {
+    return drag_beta(law, {0.2, 1.0, 1000.0, 1e-6, eps, &c});
+  };
+  EXPECT_EQ(beta(KochHillCfdem{}, 0.2), beta(KochHillCfdem{}, 0.4));
+  EXPECT_EQ(c.below.load(), 1);
+  beta(KochHillCfdem{}, 1.2);
+  EXPECT_EQ(c.above.load(), 1);
+  beta(DiFelice{}, 0.35);  // inside Di Felice's range
+  EXPECT_EQ(c.total(), 2);
+  beta(DiFelice{}, 0.25);
+  EXPECT_EQ(c.below.load(), 2);
+  beta(SchillerNaumann{}, 0.1);  // an isolated-sphere law ignores eps: nothing clamped
+  beta(KochHillCfdem{}, 0.7);
+  EXPECT_EQ(c.total(), 3);
+  EXPECT_EQ(drag_fluid_fraction_floor(KochHillCfdem{}), 0.4);
+  EXPECT_EQ(drag_fluid_fraction_floor(DiFelice{}), 0.3);
+}
+
+}  // namespace
+}  // namespace riprap::coupling
