@@ -201,9 +201,11 @@ int execute(const Segment& g) {
   try {
     ProgressPrinter progress(g.quiet);
     // VTK series and results.h5, as output asks (continued after a resume)
+    // A two-way run also writes its grid flow at every stone frame (flow.pvd, results.h5 /flow).
+    const std::vector<fluid::FlowSnapshot>* flows = sim.two_way() ? &sim.flow_frames() : nullptr;
     io::RunFileWriter files(
-        g.out, sc, sim,
-        g.from ? io::RunFileWriter::Start::resume : io::RunFileWriter::Start::fresh);
+        g.out, sc, sim, g.from ? io::RunFileWriter::Start::resume : io::RunFileWriter::Start::fresh,
+        flows);
     std::optional<io::Checkpointer> checkpoints;
     if (g.cadence && g.from) checkpoints.emplace(g.out, *g.cadence, *g.from);
     if (g.cadence && !g.from) checkpoints.emplace(g.out, *g.cadence);
@@ -222,7 +224,7 @@ int execute(const Segment& g) {
         ScopedTimer timer(checkpoint_s);
         io::WallTimes w = facts.wall;
         w.total = total_now();
-        const fs::path p = checkpoints->write(sc, sim, w, checkpoint_s);
+        const fs::path p = checkpoints->write(sc, sim, w, checkpoint_s, flows);
         io::OrderedJson info = started;
         info["checkpoint"] = (fs::path("checkpoint") / p.filename()).string();
         info["checkpoint_time"] = sim.time();
