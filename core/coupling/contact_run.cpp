@@ -203,10 +203,7 @@ void OneWaySimulation::advance_frame_with_contacts() {
       record_frame();
       return;
     }
-    if (controls_.auto_end && t_ > time_cap_)
-      throw NumericalError("time cap", "t = " + std::to_string(t_) + " s",
-                           "stones are still moving long after their expected landing; the run "
-                           "was stopped instead of running on");
+    if (controls_.auto_end && t_ > time_cap_) throw_time_cap();
     if (t_ >= t1 - eps) {
       record_frame();
       return;

@@ -100,26 +100,31 @@ void OneWaySimulation::advance_frame() {
   } else if (!controls_.auto_end && t_ >= controls_.end_time) {
     finished_ = true;
   } else if (controls_.auto_end && t_ > time_cap_) {
-    // Name what keeps the run going: how many stones, and the fastest of them.
-    std::size_t moving = 0, fastest = 0;
-    for (std::size_t i = 0; i < tracks_.size(); ++i) {
-      const StoneTrack& tr = tracks_[i];
-      if (tr.status == StoneStatus::exited) continue;
-      if (tr.status == StoneStatus::landed && (!contacts() || p_.v[i].norm() < rest_speed_[i]))
-        continue;
-      if (moving++ == 0 || p_.v[i].norm() > p_.v[fastest].norm()) fastest = i;
-    }
-    const Vec3& x = p_.x[fastest];
-    throw NumericalError(
-        "time cap", "t = " + std::to_string(t_) + " s",
-        std::to_string(moving) + " stones are still moving long after their expected landing (" +
-            "fastest: stone " + std::to_string(p_.id[fastest]) + ", " +
-            (tracks_[fastest].status == StoneStatus::landed ? "landed" : "not landed") + ", " +
-            std::to_string(p_.v[fastest].norm()) + " m/s at (" + std::to_string(x.x()) + ", " +
-            std::to_string(x.y()) + ", " + std::to_string(x.z()) +
-            ") m); the run was stopped instead of running on (a fixed time.end avoids this)");
+    throw_time_cap();
   }
   record_frame();
+}
+
+// The guard of "auto" runs: name what keeps the run going, how many stones and the fastest.
+void OneWaySimulation::throw_time_cap() const {
+  // Name what keeps the run going: how many stones, and the fastest of them.
+  std::size_t moving = 0, fastest = 0;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const StoneTrack& tr = tracks_[i];
+    if (tr.status == StoneStatus::exited) continue;
+    if (tr.status == StoneStatus::landed && (!contacts() || p_.v[i].norm() < rest_speed_[i]))
+      continue;
+    if (moving++ == 0 || p_.v[i].norm() > p_.v[fastest].norm()) fastest = i;
+  }
+  const Vec3& x = p_.x[fastest];
+  throw NumericalError(
+      "time cap", "t = " + std::to_string(t_) + " s",
+      std::to_string(moving) + " stones are still moving long after their expected landing (" +
+          "fastest: stone " + std::to_string(p_.id[fastest]) + ", " +
+          (tracks_[fastest].status == StoneStatus::landed ? "landed" : "not landed") + ", " +
+          std::to_string(p_.v[fastest].norm()) + " m/s at (" + std::to_string(x.x()) + ", " +
+          std::to_string(x.y()) + ", " + std::to_string(x.z()) +
+          ") m); the run was stopped instead of running on (a fixed time.end avoids this)");
 }
 
 void OneWaySimulation::advance_point_particles(double t1) {

@@ -135,6 +135,8 @@ class OneWaySimulation {
   /// advanced to t_f; the state itself stays at t_.
   void record_frame_ahead(double t_f);
   void advance_two_way(double t1);  // two_way_run.cpp
+  /// The time-cap guard of "auto" runs: throws NumericalError naming the stones still moving.
+  [[noreturn]] void throw_time_cap() const;
   /// Fluid load of stone i at state (x, v), time t, for the DEM (contact_run.cpp).
   dem::ParticleLoad stone_load(std::size_t i, const Vec3& x, const Vec3& v, double t) const;
   /// Stone i has landed (on the bed or the deposit, dem_state_.landing_time): it feels the

@@ -50,6 +50,9 @@ const std::vector<Field>& known_fields() {
       {"landed", "", Shape::scalar},
       {"exited", "", Shape::scalar},
       {"reached_bed", "", Shape::scalar},
+      // coefficient of the practice formula L = k V H / W^(1/6), written as practice writes it
+      // (W in kg): no SI unit of its own
+      {"practice_k", "", Shape::scalar},
   };
   return f;
 }

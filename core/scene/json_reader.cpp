@@ -91,13 +91,12 @@ Json range_schema(const Range& r) {
   return j;
 }
 
-const Json& vec3_schema() {
-  static const Json j{{"type", "array"},
-                      {"items", {{"type", "number"}}},
-                      {"minItems", 3},
-                      {"maxItems", 3},
-                      {"description", "[x, y, z]"}};
-  return j;
+Json vec3_schema(const Range& range) {
+  return {{"type", "array"},
+          {"items", range_schema(range)},
+          {"minItems", 3},
+          {"maxItems", 3},
+          {"description", "[x, y, z]"}};
 }
 
 std::string join(const std::vector<std::string>& v) {
@@ -189,6 +188,7 @@ double read_number(const Json& v, const std::string& pointer, const Range& range
 }
 
 Vec3 read_vec3(const Json& v, const std::string& pointer, const Range& range) {
+  if (g_trace) SchemaTrace::report(pointer, vec3_schema(range));
   if (!v.is_array() || v.size() != 3) {
     throw InputError(pointer, render(v), "an array of 3 numbers [x, y, z]");
   }
@@ -263,12 +263,12 @@ std::string ObjectReader::choice(const std::string& key, const std::string& fall
 }
 
 Vec3 ObjectReader::vec3(const std::string& key, const Vec3& fallback, const Range& range) const {
-  if (g_trace) SchemaTrace::report(ptr(key), vec3_schema());
+  if (g_trace) SchemaTrace::report(ptr(key), vec3_schema(range));
   return given(key) ? read_vec3(j_.at(key), ptr(key), range) : fallback;
 }
 
 Vec3 ObjectReader::vec3(const std::string& key, const Range& range) const {
-  if (g_trace) SchemaTrace::report(ptr(key), vec3_schema());
+  if (g_trace) SchemaTrace::report(ptr(key), vec3_schema(range));
   if (!given(key)) missing(key);
   return read_vec3(j_.at(key), ptr(key), range);
 }

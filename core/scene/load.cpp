@@ -72,6 +72,7 @@ void read_fluid(const ObjectReader& top, Scene& s) {
     s.fluid.drag_given = true;
   }
   s.fluid.added_mass = r.number("added_mass", 0.5, Range::closed(0.0, 2.0));
+  schema_alternative(r.ptr("cell_size"), {{"const", "auto"}});
   if (r.given("cell_size")) {
     const Json& v = r.at("cell_size");
     if (v.is_string()) {

@@ -42,6 +42,9 @@ const Probe kProbes[] = {
     {"point", R"({"bed": {"type": "heightmap", "slope_deg": null,
       "friction": 0.5, "file": "riprap-schema-probe-no-such-file.csv"}})"},
     {"barge", R"({"release": {"load_mass": null, "load_volume": 1.0}})"},
+    {"point", R"({"stones": {"sphericity": 0.8}})"},
+    {"point",
+     R"({"stones": {"shape": {"rock": {"sphericity": 0.8}}}, "fluid": {"cell_size": 0.5}})"},
 };
 
 struct Node {

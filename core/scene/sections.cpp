@@ -101,6 +101,7 @@ void read_curve(const ObjectReader& g, Scene& s) {
 // rock of that sphericity, 1: a sphere) is still read, but not together with "shape".
 void read_shape(const ObjectReader& r, StonesSpec& st) {
   const Range psi{0.1, 1.0, true, false, ""};
+  schema_alternative(r.ptr("shape"), {{"const", "sphere"}});
   if (r.given("sphericity")) {
     if (r.given("shape")) {
       throw InputError(
@@ -317,13 +318,17 @@ void read_design(const ObjectReader& top, Scene& s) {
   s.design.thickness = r.number("thickness", 0.0, Range{0.0, 100.0, true, true, "m"});
   s.design.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, false, true, ""});
   s.design.map_cell_size = r.number("map_cell_size", 0.0, Range{0.0, 100.0, false, false, "m"});
-  schema_hint(
-      r.ptr("area"),
-      {{"type", "array"},
-       {"minItems", 3},
-       {"items",
-        {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 2}, {"maxItems", 2}}},
-       {"description", "a polygon of [x, y] points [m]"}});
+  schema_hint(r.ptr("area"), {{"type", "array"},
+                              {"minItems", 3},
+                              {"items",
+                               {{"type", "array"},
+                                {"items",
+                                 {{"type", "number"},
+                                  {"minimum", -limits::kCoordinate},
+                                  {"maximum", limits::kCoordinate}}},
+                                {"minItems", 2},
+                                {"maxItems", 2}}},
+                              {"description", "a polygon of [x, y] points [m]"}});
   if (!r.given("area")) return;
   const Json& a = r.at("area");
   const std::string ptr = r.ptr("area");
@@ -335,8 +340,15 @@ void read_design(const ObjectReader& top, Scene& s) {
     if (!a[i].is_array() || a[i].size() != 2 || !a[i][0].is_number() || !a[i][1].is_number()) {
       throw InputError(pi, a[i].dump(), "a point [x, y] of two numbers in metres");
     }
-    const double x = read_number(a[i][0], pi + "/0", limits::coordinate());
-    const double y = read_number(a[i][1], pi + "/1", limits::coordinate());
+    // Checked here, not by read_number: its schema report would add a looser alternative for
+    // the points beside the polygon hint above.
+    const auto coordinate = [](const Json& v, const std::string& at) {
+      if (!limits::coordinate().contains(v.get<double>()))
+        throw InputError(at, render(v), limits::coordinate().describe());
+      return v.get<double>();
+    };
+    const double x = coordinate(a[i][0], pi + "/0");
+    const double y = coordinate(a[i][1], pi + "/1");
     s.design.area.push_back({x, y});
   }
   // Shoelace area: a polygon folded flat (collinear points) has none to land in.

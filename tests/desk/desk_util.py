@@ -19,7 +19,7 @@ def check(cond, msg):
 
 def run(args, **kw):
     """Runs a command; returns (exit code, stdout, stderr)."""
-    p = subprocess.run(args, capture_output=True, text=True, **kw)
+    p = subprocess.run(args, capture_output=True, text=True, errors="replace", **kw)
     return p.returncode, p.stdout, p.stderr
 
 

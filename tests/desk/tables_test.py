@@ -13,7 +13,7 @@ import sys
 from desk_util import Scratch, check, init_run
 
 riprap = sys.argv[1]
-UNITLESS = {"id", "class", "status", "count", "landed", "exited", "reached_bed"}
+UNITLESS = {"id", "class", "status", "count", "landed", "exited", "reached_bed", "practice_k"}
 HEADER = re.compile(r"^([a-z0-9_]+)(?: \[([^\]]+)\])?$")
 SI = {"m", "s", "kg", "kg/m^3", "m/s", "rad/s"}
 UNITS = {"diameter": "m", "mass": "kg", "density": "kg/m^3", "release_time": "s",

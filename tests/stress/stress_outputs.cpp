@@ -198,6 +198,7 @@ void scan_summary(const Json& s, std::vector<std::string>& bad) {
     std::set<std::string> allowed = dry ? dry_keys : std::set<std::string>{};
     // aggregates of a class without landed stones are null
     for (const char* k : {"drift_x", "drift", "settling_time", "rest_time"}) allowed.insert(k);
+    allowed.insert("practice_k");  // null by contract without a current or a landed stone
     walk(s["classes"][i], "/classes/" + std::to_string(i), allowed, bad);
   }
 }
