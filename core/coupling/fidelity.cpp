@@ -228,7 +228,8 @@ std::string verdict_text(const FidelityChoice& c, CouplingRequest request) {
       100.0 * c.tolerance,
       request == CouplingRequest::one_way
           ? "one_way was requested"
-          : "the two-way CFD-DEM solver is not wired into the run loop yet");
+          : "auto does not pick two-way in this version (run it with --set "
+            "fluid.coupling=two_way; docs/two_way.md)");
 }
 
 std::string range_of(const std::vector<ClassVerdict>& v, double ClassVerdict::*field,

@@ -83,12 +83,12 @@ struct ClassVerdict {
 };
 
 struct FidelityChoice {
-  std::string coupling;                ///< the coupling that runs: "one_way" (two-way not wired)
-  std::string recommended;             ///< what the criterion asks for: "one_way" | "two_way"
-  std::string contacts;                ///< how stone-bed and stone-stone contacts are handled
-  std::string reason;                  ///< one sentence, for summary.json and the report
-  std::size_t group_size = 0;          ///< N: stones released together (compact) or in total
-  double fallout_height = 0.0;         ///< largest Z_f,k of the group [m] (compact only)
+  std::string coupling;         ///< the coupling that runs: "one_way", or "two_way" when requested
+  std::string recommended;      ///< what the criterion asks for: "one_way" | "two_way"
+  std::string contacts;         ///< how stone-bed and stone-stone contacts are handled
+  std::string reason;           ///< one sentence, for summary.json and the report
+  std::size_t group_size = 0;   ///< N: stones released together (compact) or in total
+  double fallout_height = 0.0;  ///< largest Z_f,k of the group [m] (compact only)
   double group_solid_fraction = 0.0;   ///< of that group, in the sphere around it
   bool cloud_effects_ignored = false;  ///< true: recommended two_way but one_way runs
   // The criterion's basis (header comment), for summary.json.
