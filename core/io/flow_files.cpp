@@ -13,6 +13,7 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include "common/text_file.hpp"
+#include "io/vtk_arrays.hpp"
 #include "io/vtk_sequential.hpp"
 
 namespace riprap::io {
@@ -20,17 +21,6 @@ namespace riprap::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-vtkNew<vtkDoubleArray> cell_vec3(const char* name, const std::vector<Vec3>& v) {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  double* d = a->GetPointer(0);
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int c = 0; c < 3; ++c) d[3 * i + std::size_t(c)] = v[i][c];
-  return a;
-}
 
 vtkNew<vtkDoubleArray> cell_scalar(const char* name, const std::vector<double>& v) {
   vtkNew<vtkDoubleArray> a;
@@ -72,10 +62,10 @@ void write_flow_vti(const fs::path& path, const fluid::FlowSnapshot& s) {
   img->SetSpacing(g.h[0], g.h[1], g.h[2]);
   // VTK numbers the cells of ImageData i fastest, then j, then k: Grid::cell_index order.
   vtkCellData* cd = img->GetCellData();
-  cd->AddArray(cell_vec3("velocity", s.velocity));
+  cd->AddArray(vec3_array("velocity", s.velocity));
   cd->AddArray(cell_scalar("pressure", s.pressure));
   cd->AddArray(cell_scalar("fluid_fraction", s.fluid_fraction));
-  cd->AddArray(cell_vec3("solid_velocity", s.solid_velocity));
+  cd->AddArray(vec3_array("solid_velocity", s.solid_velocity));
   cd->SetActiveVectors("velocity");
   cd->SetActiveScalars("pressure");
   vtkNew<vtkDoubleArray> time;

@@ -18,6 +18,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "io/summary.hpp"
+#include "io/vtk_arrays.hpp"
 #include "io/vtk_sequential.hpp"
 
 namespace riprap::io {
@@ -25,20 +26,6 @@ namespace riprap::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-vtkNew<vtkDoubleArray> vec3_array(const char* name, const std::vector<Vec3>& v) {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  double* d = a->GetPointer(0);
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    d[3 * i + 0] = v[i].x();
-    d[3 * i + 1] = v[i].y();
-    d[3 * i + 2] = v[i].z();
-  }
-  return a;
-}
 
 vtkNew<vtkDoubleArray> scalar_array(const char* name, std::size_t n) {
   vtkNew<vtkDoubleArray> a;
