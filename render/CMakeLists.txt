@@ -1,7 +1,7 @@
 # Report: the HTML throw-accuracy report (and the comparison of several runs) from summary.json
 # and results.h5 through the Mustache templates in templates/ (embedded into the binary at
 # configure time, so the tool runs from anywhere), with figures rendered off-screen by VTK into
-# an OSMesa context (../shared/TOOLCHAIN.md).
+# an OSMesa context (docs/report.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 set(RIPRAP_TEMPLATES_CPP ${CMAKE_CURRENT_BINARY_DIR}/report_templates.cpp)
@@ -22,7 +22,7 @@ target_link_libraries(riprap_report PUBLIC riprap_render riprap_common nlohmann_
 
 # Off-screen figures (PNG) with VTK drawing into OSMesa; its own library so that nothing else
 # pays VTK rendering's start-up. vtk_module_autoinit is what makes the OpenGL2 and FreeType
-# overrides load: without it the images come out blank, silently (TOOLCHAIN.md).
+# overrides load: without it the images come out blank, silently (docs/report.md).
 add_library(riprap_render STATIC offscreen.cpp chart_style.cpp plot_util.cpp figure_views.cpp
             figure_charts.cpp figure_placement.cpp figures.cpp run_data.cpp flow_field.cpp)
 target_include_directories(riprap_render PUBLIC ${PROJECT_SOURCE_DIR})

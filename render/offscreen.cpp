@@ -18,10 +18,10 @@
 
 // Debian's VTK links a GLX build of GLEW, which fetches every GL entry point through
 // glXGetProcAddressARB and asks GLX for the display and version. Answering these from OSMesa
-// lets GLEW initialise with no X server (../shared/TOOLCHAIN.md). They must have C linkage and
-// be exported from the program so that the dynamic linker binds GLEW's calls to them.
-// GLEW also looks the GLX functions themselves up by name (its GLX 1.2 check), so the lookup
-// answers those with the stubs below and everything else from OSMesa.
+// lets GLEW initialise with no X server (Debian 12's VTK 9.1 is built for X; docs/report.md). They
+// must have C linkage and be exported from the program so that the dynamic linker binds GLEW's
+// calls to them. GLEW also looks the GLX functions themselves up by name (its GLX 1.2 check), so
+// the lookup answers those with the stubs below and everything else from OSMesa.
 extern "C" {
 using RiprapGlProc = void (*)();
 __attribute__((visibility("default"))) void* glXGetCurrentDisplay();

@@ -1,6 +1,6 @@
 #pragma once
 // Off-screen rendering with no X server: an OSMesa context that VTK draws into through
-// vtkGenericOpenGLRenderWindow (the recipe of ../shared/TOOLCHAIN.md, "Headless rendering").
+// vtkGenericOpenGLRenderWindow (docs/report.md, "Figures").
 // One Canvas per image; images are byte-identical run to run, which the snapshot tests use.
 #include <filesystem>
 #include <memory>

@@ -43,8 +43,8 @@ double cd_re24(const Ganser& m, double re) {
                re / 24.0 * 0.4305 / (1.0 + 3305.0 / rk));
 }
 
-// CFDEM KochHillDrag: F = eps (F0 + 0.5 F3 Re_p), C_drag = 3 pi mu d eps F (ORACLES.md 4.2).
-// Returns beta / (3 pi mu d).
+// CFDEM KochHillDrag: F = eps (F0 + 0.5 F3 Re_p), C_drag = 3 pi mu d eps F (CFDEMcoupling
+// `KochHillDrag.C`). Returns beta / (3 pi mu d).
 double koch_hill_cfdem(double re, double eps_in) {
   const double eps = std::clamp(eps_in, 0.4, 1.0);
   const double phi = std::clamp(1.0 - eps, 1e-15, 1.0 - 1e-15);  // OpenFOAM SMALL
@@ -61,7 +61,7 @@ double koch_hill_cfdem(double re, double eps_in) {
   return eps * f;
 }
 
-// MFIX DRAG_TYPE = 'KOCH_HILL' (Benyahia et al. 2006; ORACLES.md 4.1). Returns beta/(3 pi mu d),
+// MFIX DRAG_TYPE = 'KOCH_HILL' (Benyahia et al. 2006, MFIX `drag_gs.f`). Returns beta/(3 pi mu d),
 // i.e. eps^2 F. Re_kh = 0.5 eps Re is the radius-based Reynolds number of HKL.
 double benyahia_hkl(double re, double eps) {
   const double phi = std::clamp(1.0 - eps, 1e-10, 1.0);
@@ -95,7 +95,7 @@ double benyahia_hkl(double re, double eps) {
 }
 
 // CFDEM DiFeliceDrag: C_drag = 1/8 C_D rho pi d^2 eps^(2-chi) |U_r|, Re_p = d eps |U_r| / nu,
-// eps clamped to [0.3, 1] (ORACLES.md 4.4). Returns beta/(3 pi mu d).
+// eps clamped to [0.3, 1] (CFDEM `DiFeliceDrag.C`; Di Felice 1994). Returns beta/(3 pi mu d).
 double di_felice(double re, double eps_in) {
   const double eps = std::clamp(eps_in, 0.3, 1.0);
   const double re_p = std::max(re * eps, kReMin);

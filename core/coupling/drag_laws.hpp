@@ -6,8 +6,8 @@
 // grid solver supplies it in two-way coupling). For a standard-drag law
 //   beta = 3 pi mu d * (C_D Re / 24),   Re = |u_f - v| d / nu,
 // so C_D is what each law defines. All C_D refer to the projected area pi d^2/4 of the
-// volume-equivalent sphere. References and valid ranges per law below; ORACLES.md 4.1-4.5 has the
-// formulas as coded in MFIX/CFDEM and tables of values that the tests check.
+// volume-equivalent sphere. References and valid ranges per law below;
+// formulas as coded in MFIX/CFDEM.
 #include <atomic>
 #include <cstdint>
 #include <string>
@@ -20,15 +20,16 @@ namespace riprap::coupling {
 /// Schiller & Naumann (1933), VDI Z. 77:318: C_D = 24/Re (1 + 0.15 Re^0.687), Re <= 1000;
 /// 0.44 above (Newton regime). Valid for spheres to Re ~ 2e5 (below the drag crisis).
 struct SchillerNaumann {};
-/// CFDEMcoupling KochHillDrag as coded (what the source study ran; ORACLES.md 4.2): Hill, Koch &
-/// Ladd (2001) F0 with 16.14 and the dense F3 branch everywhere, eps clamped to [0.4, 1]. Its
-/// isolated high-Re limit C_D = 1.086 is 2.5x the sphere's 0.44: it is not the Benyahia extension.
+/// CFDEMcoupling KochHillDrag as coded (what the source study ran; CFDEMcoupling `KochHillDrag.C`):
+/// Hill, Koch & Ladd (2001) F0 with 16.14 and the dense F3 branch everywhere, eps clamped to [0.4,
+/// 1]. Its isolated high-Re limit C_D = 1.086 is 2.5x the sphere's 0.44: it is not the Benyahia
+/// extension.
 struct KochHillCfdem {};
 /// Hill-Koch-Ladd with the Benyahia, Syamlal & O'Brien (2006, Powder Technol. 162:166) extension to
-/// all Re and volume fractions, as in MFIX drag_gs.f (ORACLES.md 4.1). Isolated limit C_D -> 0.44.
+/// all Re and volume fractions, as in MFIX `drag_gs.f`. Isolated limit C_D -> 0.44.
 struct BenyahiaHkl {};
 /// Di Felice (1994, Int. J. Multiphase Flow 20:153): C_D = (0.63 + 4.8/sqrt(Re))^2 (Dallavalle)
-/// times the voidage function eps^(2 - chi), as in CFDEM DiFeliceDrag (ORACLES.md 4.4).
+/// times the voidage function eps^(2 - chi), as in CFDEM `DiFeliceDrag.C`.
 struct DiFelice {};
 /// Haider & Levenspiel (1989, Powder Technol. 58:63), non-spherical particles of sphericity phi_s:
 /// C_D = 24/Re (1 + A Re^B) + C/(1 + D/Re). Valid Re < 2.6e5.
@@ -80,7 +81,7 @@ double drag_fluid_fraction_floor(const DragLaw& law);
 /// Implicit drag coefficient beta [kg/s] of one stone.
 double drag_beta(const DragLaw& law, const DragInput& in);
 /// Effective drag coefficient C_D = beta |u_r| / (rho/2 pi d^2/4 |u_r|^2) at particle Reynolds
-/// number Re = |u_r| d / nu and fluid fraction eps (what the tables in ORACLES.md list).
+/// number Re = |u_r| d / nu and fluid fraction eps.
 double drag_cd(const DragLaw& law, double reynolds, double eps = 1.0);
 
 /// snake_case name of the law as written in scenes ("schiller_naumann", ...).

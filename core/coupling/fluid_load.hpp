@@ -4,9 +4,9 @@
 // (dem::ParticleLoad: explicit force, implicit drag beta (u - v), added mass as inertia):
 //   (m + C_a rho V) dv/dt = (m - rho V) g - c V grad p + C_a rho V Du/Dt + beta (u - v)      (1)
 // p is the pressure without its hydrostatic part (CFDEM's gravity-free kinematic pressure times
-// rho, ORACLES 7.1), so (m - rho V) g is weight plus Archimedes, and - V grad p is the force of
-// the flow's pressure field on the stone's volume (CFDEM gradPForce). Zhou et al. (2010, J. Fluid
-// Mech. 661:482) model A ("type II"): c = 1 and beta from the drag law at the local fluid
+// rho, Zhou et al. 2010), so (m - rho V) g is weight plus Archimedes, and - V grad p is the force
+// of the flow's pressure field on the stone's volume (CFDEM gradPForce). Zhou et al. (2010, J.
+// Fluid Mech. 661:482) model A ("type II"): c = 1 and beta from the drag law at the local fluid
 // fraction eps; model B ("type III"): c = 0 (the pressure gradient acts on the mixture in the
 // fluid equation) and beta / eps (CFDEM: only model B divides the drag coefficient by eps).
 // The prescribed current is an inviscid column whose pressure gradient drives its acceleration,

@@ -2,7 +2,7 @@
 // Two-way CFD-DEM coupling: the grid fluid (fluid/piso.hpp) and the stones (dem/advance.hpp)
 // in one loop, each moving the other. One coupled step of length dt (the loop of CFDEM's
 // cfdemSolverPiso, CFDEMcoupling-PUBLIC applications/solvers/cfdemSolverPiso; equations of
-// Zhou et al. 2010, J. Fluid Mech. 661:482, model A or B; ORACLES 7.1):
+// Zhou et al. 2010, J. Fluid Mech. 661:482, model A or B):
 //   1. Solids to the grid (cfdemCloud::evolve -> setVoidFraction): every stone in the water is
 //      mapped with its kernel (solid_map.hpp): alpha_f per cell (clamped, counted), and the drag
 //      coefficient beta_p of each stone, evaluated at its slip at the start of the step, gives

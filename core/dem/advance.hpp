@@ -17,11 +17,11 @@
 //  3. Contact mode: all contact-mode stones share substeps h = dt / ceil(dt / dt_c) (dt: chunk),
 //     dt_c = /time/dem_step if set, else min(rayleigh_fraction x Rayleigh time of the smallest
 //     stone in the set or asleep, hertz_fraction x Hertz estimate at v_max = 2 max(|v| + |a| dt)),
-//     ORACLES 2.6. Each substep is velocity Verlet (LAMMPS `Verlet::run` order): half-kick,
-//     drift (x += h v, quaternion q += h/2 (0, w) q, renormalised), neighbour check / rebuild
-//     (skin/2 displacement), contact forces (pairs, bed, side walls), loads, half-kick. With
-//     time.load_tolerance > 0 a stone's load is evaluated again only when its velocity or
-//     position changed enough (advance_impl.hpp, mark_load).
+//     the LIGGGHTS `fix check/timestep/gran` criteria. Each substep is velocity Verlet (LAMMPS
+//     `Verlet::run` order): half-kick, drift (x += h v, quaternion q += h/2 (0, w) q,
+//     renormalised), neighbour check / rebuild (skin/2 displacement), contact forces (pairs, bed,
+//     side walls), loads, half-kick. With time.load_tolerance > 0 a stone's load is evaluated again
+//     only when its velocity or position changed enough (advance_impl.hpp, mark_load).
 //  4. Free flight: each free stone sub-cycles on its own with h_i = dt / ceil(dt /
 //     (drag_fraction (m + m_a) / beta)) (one step if beta = 0: gravity alone is exact in
 //     velocity Verlet). No contact search at all.

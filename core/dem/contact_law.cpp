@@ -47,7 +47,8 @@ HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial&
     throw InputError(w + "/restitution", std::to_string(spec.restitution), "(0, 1]");
   if (!(spec.friction >= 0.0))
     throw InputError(w + "/friction", std::to_string(spec.friction), ">= 0");
-  // ORACLES 2.1: 1/Y* = sum (1-nu^2)/Y ; 1/G* = sum 2(2-nu)(1+nu)/Y (an infinite Y adds 0).
+  // LIGGGHTS createYeff/createGeff (Johnson 1985, eq. 4.22): 1/Y* = sum (1-nu^2)/Y ; 1/G* = sum
+  // 2(2-nu)(1+nu)/Y (an infinite Y adds 0).
   const auto inv_y = [](const ElasticMaterial& m) {
     return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
   };

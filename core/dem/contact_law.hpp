@@ -1,7 +1,7 @@
 #pragma once
 // Hertz-Mindlin "no slip" contact law in the LIGGGHTS / EDEM form (`model hertz tangential
-// history`), and the rolling-resistance slot (`none`, `cdt`, `epsd`). Formulas follow
-// shared/data/ORACLES.md sections 2.1-2.6; references:
+// history`), and the rolling-resistance slot (`none`, `cdt`, `epsd`). Formulas as coded in
+// LIGGGHTS (`normal_model_hertz.h`, `tangential_model_history.h`); references:
 //   Hertz normal force, Johnson (1985) Contact Mechanics; viscoelastic damping after Tsuji,
 //   Tanaka & Ishida (1992) Powder Technol. 71:239, in the LIGGGHTS beta(e) form;
 //   Mindlin tangential spring with history, Mindlin & Deresiewicz (1953), truncated at Coulomb;
@@ -29,7 +29,7 @@ struct ElasticMaterial {
 
 /// Rolling slot, null model: no rolling resistance.
 struct RollingNone {};
-/// Constant directional torque: tau_r = -mu_r (k_n d_n) R* w_hat (ORACLES 2.4).
+/// Constant directional torque: tau_r = -mu_r (k_n d_n) R* w_hat (LIGGGHTS `rolling_model_cdt.h`).
 struct RollingCdt {
   double coefficient = 0.1;  ///< mu_r [-]
   bool torsion = false;      ///< also resist spin about the normal (LIGGGHTS `torsionTorque`)
@@ -48,17 +48,18 @@ using RollingLaw = std::variant<RollingNone, RollingCdt, RollingEpsd>;
 struct ContactSpec {
   double restitution = 0.3;  ///< e in (0, 1] [-]
   double friction = 0.5;     ///< Coulomb mu >= 0 [-]
-  bool limit_force = false;  ///< true: F_n = max(F_n, 0) (no viscous attraction, ORACLES 2.5)
-  /// false (LIGGGHTS, ORACLES 2.3): Coulomb test on the elastic part k_t |xi| only, damping
-  /// added when sticking, so |F_t| may exceed mu |F_n| early in a fast-slipping contact (+19 %
-  /// friction impulse in Chung & Ooi test 6 at w0 = 6 rad/s). true: the test and the cap apply
-  /// to spring + damping together and the spring then holds the capped force, so |F_t| <=
-  /// mu |F_n| always (reproduces the rigid-body sliding limits of tests 6-8 to 1e-3).
+  /// true: F_n = max(F_n, 0) (no viscous attraction; e rises, Thornton et al. 2013)
+  bool limit_force = false;
+  /// false (LIGGGHTS `tangential_model_history.h`): Coulomb test on the elastic part k_t |xi| only,
+  /// damping added when sticking, so |F_t| may exceed mu |F_n| early in a fast-slipping contact
+  /// (+19 % friction impulse in Chung & Ooi test 6 at w0 = 6 rad/s). true: the test and the cap
+  /// apply to spring + damping together and the spring then holds the capped force, so |F_t| <= mu
+  /// |F_n| always (reproduces the rigid-body sliding limits of tests 6-8 to 1e-3).
   bool limit_total = false;
   RollingLaw rolling = RollingNone{};
 };
 
-/// Hertz-Mindlin parameters of one pair type, effective properties precomputed (ORACLES 2.1).
+/// Hertz-Mindlin parameters of one pair type, effective properties precomputed (Johnson 1985).
 struct HertzMindlin {
   double youngs_eff = 0.0;  ///< Y* [Pa]
   double shear_eff = 0.0;   ///< G* [Pa]
@@ -84,7 +85,8 @@ HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial&
 ContactModel make_contact_model(const ElasticMaterial& a, const ElasticMaterial& b,
                                 const ContactSpec& spec, const char* where = "/material");
 
-/// Time-step estimates of ORACLES 2.6 for a stone of the given radius, density and material.
+/// Time-step estimates (Rayleigh and Hertz times of LIGGGHTS `fix check/timestep/gran`) for a stone
+/// of the given radius, density and material.
 struct CriticalDt {
   double rayleigh = 0.0;  ///< pi r sqrt(rho/G) / (0.1631 nu + 0.8766) [s]
   double hertz = 0.0;     ///< 2.87 (m^2 / (r/2 Y*^2 v_max))^(1/5), LIGGGHTS convention [s]
@@ -143,8 +145,9 @@ struct ContactForce {
 
 inline constexpr double kSqrt5over6 = 0.912870929175276855;
 
-/// Hertz normal + Mindlin tangential force (ORACLES 2.2-2.3); updates the shear history.
-/// Wall = true drops the partner's rotation terms (a wall has arm_j = 0, omega_j = 0).
+/// Hertz normal + Mindlin tangential force (Johnson 1985; Tsuji, Tanaka & Ishida 1992 damping);
+/// updates the shear history. Wall = true drops the partner's rotation terms (a wall has arm_j = 0,
+/// omega_j = 0).
 template <bool Wall = false>
 [[gnu::always_inline]] inline ContactForce contact_force(const HertzMindlin& law,
                                                          const ContactGeom& g, ContactHistory& h,

@@ -10,7 +10,7 @@
 
 namespace riprap::fluid {
 
-/// Zhou et al. (2010, JFM 661:482-510) / CFDEM model types (ORACLES.md 7.1):
+/// Zhou et al. (2010, JFM 661:482-510) / CFDEM model types:
 /// A ("type II"): the fluid-fraction field multiplies the pressure gradient, -eps grad p;
 /// B ("type III"): the pressure gradient acts on the mixture, -grad p.
 enum class CouplingModel { A, B };

@@ -1,6 +1,7 @@
 #pragma once
 // Volume-averaged incompressible Navier-Stokes on a uniform Cartesian grid, PISO time stepping:
-// the equations of CFDEM's cfdemSolverPiso (ORACLES.md 7.1) for riprap's box of water.
+// the equations of CFDEM's cfdemSolverPiso (Goniva et al. 2012; Zhou et al. 2010) for riprap's box
+// of water.
 //
 // Equations (kinematic pressure p/rho, eps = fluid fraction alpha_f, K = K_sl/rho [1/s]):
 //   (1) d(eps u)/dt - u d(eps)/dt + div(F u) - u div(F) - div(eps nu_eff (grad u + grad u^T

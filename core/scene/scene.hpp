@@ -180,7 +180,7 @@ bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stone
 /// The grid and coupling of a two-way run (enabled = wants_two_way). Grid box: the stone domain
 /// (x, y) from the lowest bed point under it to the surface. Cell size "auto":
 ///   h = max(2 d50, (V_box / 60000)^(1/3)),  d50 = median stone diameter,
-/// the study's cells of 2-3 diameters (ORACLES 7.2), and at most ~60,000 cells so that a paper
+/// the study's cells of 2-3 diameters (Zhou et al. 2010), and at most ~60,000 cells so that a paper
 /// sample runs in about a minute on two cores. Throws InputError (naming the key) for a domain
 /// without bounds or a cell size that leaves fewer than 2 cells along a direction.
 coupling::TwoWaySetup make_two_way_setup(const Scene& s,

@@ -24,7 +24,8 @@ inline DemSpec collision_spec(const CoMaterial& mat, double e, double mu, double
   return s;
 }
 
-/// Observables of one impact, sampled every step (ORACLES 2.6 quantities).
+/// Observables of one impact, sampled every step (the Hertz quantities of Johnson 1985: delta_max,
+/// F_max, t_c).
 struct Impact {
   double max_overlap = 0.0, max_force = 0.0, duration = 0.0;
   int steps = 0;

@@ -1,5 +1,5 @@
 // Chung & Ooi (2011), Granular Matter 13:643-656, tests 1-3 (normal impacts), as laid out in
-// shared/data/ORACLES.md section 3; analytic Hertz values from Johnson (1985), ORACLES 2.6:
+// the LIGGGHTS-PFM re-implementation of the tests; analytic Hertz values from Johnson (1985):
 //   d_max = [15 m* v0^2 / (16 E* sqrt(R*))]^(2/5),  F_max = 4/3 E* sqrt(R*) d_max^(3/2),
 //   t_c = 2.9432 d_max / v0.
 #include <gtest/gtest.h>
@@ -68,10 +68,10 @@ void expect_hertz_impact(const Impact& imp, const Hertz& h, double d_ref, double
 }
 
 TEST(ChungOoi, Test1PairNormalImpactGlassAndLimestone) {
-  // ORACLES 3, test 1: R = 0.010 m, v = +-10 m/s, dt 1e-7 s; e = 1.
+  // Chung & Ooi 2011, test 1: R = 0.010 m, v = +-10 m/s, dt 1e-7 s; e = 1.
   struct Case {
     CoMaterial mat;
-    double d_ref, f_ref, t_ref;  // ORACLES 3 printed values [m, N, s]
+    double d_ref, f_ref, t_ref;  // analytic Hertz values [m, N, s]
   };
   const std::vector<Case> cases = {{{48e9, 0.20, 2800}, 274.1e-6, 10.70e3, 40.3e-6},
                                    {{20e9, 0.25, 2500}, 368.3e-6, 7.11e3, 54.2e-6}};
@@ -86,7 +86,7 @@ TEST(ChungOoi, Test1PairNormalImpactGlassAndLimestone) {
 }
 
 TEST(ChungOoi, Test2SphereOnRigidPlane) {
-  // ORACLES 3, test 2: R = 0.10 m, v = 0.2 m/s, dt 1e-7 s; rigid plane: E* = E/(1 - nu^2).
+  // Chung & Ooi 2011, test 2: R = 0.10 m, v = 0.2 m/s, dt 1e-7 s; rigid plane: E* = E/(1 - nu^2).
   struct Case {
     CoMaterial mat;
     double d_ref, f_ref, t_ref;
@@ -102,9 +102,10 @@ TEST(ChungOoi, Test2SphereOnRigidPlane) {
 }
 
 TEST(ChungOoi, Test3RestitutionMatchesInputWithoutForceLimit) {
-  // ORACLES 3, test 3: R = 2.5 mm, v = 3.9 m/s on a plane, dt 1e-8 s, limitForce off; the
-  // beta(e) damping then returns e_out = e_in (ORACLES 2.5). Elastic references: Al oxide
-  // 8.09 um, 615 N, 6.10 us; cast iron 17.19 um, 507 N, 12.97 us.
+  // Chung & Ooi 2011, test 3: R = 2.5 mm, v = 3.9 m/s on a plane, dt 1e-8 s, limitForce off; the
+  // beta(e) damping then returns e_out = e_in (the beta(e) relation is exact without the F_n >= 0
+  // limit). Elastic references: Al oxide 8.09 um, 615 N, 6.10 us; cast iron 17.19 um, 507 N, 12.97
+  // us.
   struct Case {
     CoMaterial mat;
     double d_ref, f_ref, t_ref;
@@ -128,8 +129,9 @@ TEST(ChungOoi, Test3RestitutionMatchesInputWithoutForceLimit) {
 }
 
 TEST(ChungOoi, Test3RestitutionWithForceLimitMatchesTable) {
-  // ORACLES 2.5 table, limitForce on: e_in -> e_out (independent of v0, Y*, R*, m*), and the
-  // contact-time ratio to the elastic duration (on column).
+  // Restitution with limitForce on (integrated damped Hertz law; cf. Thornton et al. 2013): e_in ->
+  // e_out (independent of v0, Y*, R*, m*), and the contact-time ratio to the elastic duration (on
+  // column).
   struct Row {
     double e_in, e_out, t_ratio;
   };

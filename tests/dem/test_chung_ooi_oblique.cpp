@@ -1,7 +1,8 @@
 // Chung & Ooi (2011), Granular Matter 13:643-656, tests 4-8 (oblique impacts, spin), as laid
-// out in shared/data/ORACLES.md section 3. Rigid-body sliding limits (Maw, Barber & Fawcett
-// 1976; Wu, Thornton & Li 2003): when the contact slides throughout, the tangential impulse is
-// mu (1 + e) m v_n, so the contact-point tangential velocity changes by 3.5 mu (1 + e) v_n.
+// out in the LIGGGHTS-PFM and yade re-implementations of the tests. Rigid-body sliding limits (Maw,
+// Barber & Fawcett 1976; Wu, Thornton & Li 2003): when the contact slides throughout, the
+// tangential impulse is mu (1 + e) m v_n, so the contact-point tangential velocity changes by 3.5
+// mu (1 + e) v_n.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,7 +42,7 @@ double contact_point_vx(const Rebound& r, double R) {
 TEST(ChungOoi, Test4ObliqueImpactConstantSpeed) {
   // |v| = 3.9 m/s at theta from the normal, R = 2.5 mm, e = 0.98, mu = 0.092, dt 2e-8 s.
   // Sliding (tan theta > 3.5 mu (1 + e), theta > 32.5 deg): e_t = 1 - mu (1 + e) cot theta,
-  // omega' = 2.5 mu (1 + e) v cos theta / R (ORACLES 3, test 4).
+  // omega' = 2.5 mu (1 + e) v cos theta / R (Chung & Ooi 2011, test 4).
   const double R = 2.5e-3, v = 3.9, e = 0.98, mu = 0.092;
   const double theta_t = std::atan(3.5 * mu * (1 + e)) * 180 / kPi;
   EXPECT_NEAR(theta_t, 32.5, 0.05);
@@ -78,9 +79,10 @@ TEST(ChungOoi, Test5ObliqueImpactConstantNormalSpeed) {
   // v_n = 5 m/s, e = 1, mu = 0.3, R = 1e-5 m, dt 1e-10 s. Theta = v_t / (mu v_n). Sliding
   // (Theta > 7): contact-point rebound (v_t' - R w') / (mu v_n') = Theta - 7, spin
   // R w' / (mu v_n) = 5 (PFM `nravlimit` -5 in its sign convention). The LIGGGHTS lever arm
-  // R - d_n/2 (ORACLES 2.3) lowers the spin by the force-weighted mean overlap: for a half-sine
-  // Hertz pulse <d>_F = c d_max, c = [G(7/4)/G(9/4)] / [G(5/4)/G(7/4)] = 0.822, so the
-  // rigid-body limits become spin = 5 (1 - eps), rebound = Theta - 7 + 5 eps, eps = c d_max/2R.
+  // R - d_n/2 (LIGGGHTS `tangential_model_history.h`) lowers the spin by the force-weighted mean
+  // overlap: for a half-sine Hertz pulse <d>_F = c d_max, c = [G(7/4)/G(9/4)] / [G(5/4)/G(7/4)] =
+  // 0.822, so the rigid-body limits become spin = 5 (1 - eps), rebound = Theta - 7 + 5 eps, eps = c
+  // d_max/2R.
   const double R = 1e-5, vn = 5.0, mu = 0.3;
   for (const CoMaterial mat : {CoMaterial{208e9, 0.30, 7850}, CoMaterial{1e9, 0.40, 1400}}) {
     const double mass = mat.rho * 4.0 / 3.0 * kPi * R * R * R;
@@ -110,14 +112,15 @@ double beta_slide(double mu, double e, double vn, double R, double w0) {
 
 TEST(ChungOoi, Test6SpinningImpactOnPlane) {
   // v_n = 0.2 m/s, v_t = 0, spin w0, R = 0.1 m, e = 0.5, mu = 0.4, dt 5e-7 s; sliding
-  // throughout for w0 > 3.5 mu (1 + e) v_n / R = 4.2 rad/s (ORACLES 3, test 6).
+  // throughout for w0 > 3.5 mu (1 + e) v_n / R = 4.2 rad/s (Chung & Ooi 2011, test 6).
   // Tests 6-8 run with limit_force on: with viscous attraction (off) the LIGGGHTS Coulomb limit
   // mu |F_n| also acts during the tensile end of the contact, so the friction impulse exceeds
   // mu (1 + e) m v_n (by 18 % at e = 0.5), which the rigid-body limit does not allow. With the
-  // limit on, e in the formula is the restitution actually produced (0.5503, ORACLES 2.5).
-  // They also cap spring + damping together (limit_total, the LAMMPS mindlin form): in the
-  // LIGGGHTS form the tangential damping of a fast-slipping contact is not capped while the
-  // spring is still short, and the friction impulse exceeds the limit (printed below).
+  // limit on, e in the formula is the restitution actually produced (0.5503, from integrating the
+  // damped Hertz law with F_n >= 0). They also cap spring + damping together (limit_total, the
+  // LAMMPS mindlin form): in the LIGGGHTS form the tangential damping of a fast-slipping contact is
+  // not capped while the spring is still short, and the friction impulse exceeds the limit (printed
+  // below).
   const double R = 0.1, vn = 0.2, e = 0.5, mu = 0.4;
   for (const CoMaterial mat : {CoMaterial{70e9, 0.33, 2700}, CoMaterial{2.5e9, 0.40, 1000}}) {
     for (double w0 : {6.0, 8.0, 10.0, 12.0, 14.0, 21.0}) {
@@ -127,7 +130,7 @@ TEST(ChungOoi, Test6SpinningImpactOnPlane) {
       const Rebound rl = plane_impact(mat, R, 0, vn, w0, e, mu, 5e-7, true, false);
       std::printf("test6 E %.3g w0 %.1f: e_out %.4f beta %.4f (sliding %.4f; LIGGGHTS form %.4f)\n",
                   mat.E, w0, e_out, beta, ref, -contact_point_vx(rl, R) / (-R * w0));
-      EXPECT_NEAR(e_out, 0.5503, 0.002) << "limit_force restitution, ORACLES 2.5";
+      EXPECT_NEAR(e_out, 0.5503, 0.002) << "limit_force restitution of the damped Hertz law";
       EXPECT_NEAR(beta, ref, 0.01 * std::abs(ref)) << "w0 = " << w0;
     }
   }
@@ -156,7 +159,8 @@ TEST(ChungOoi, Test7TwoSpinningSpheres) {
   // Identical spheres R = 0.1 m at +-0.2 m/s, equal spin vectors w0 (contact points move in
   // opposite directions), e = 0.5, mu = 0.4, dt 5e-7 s. By symmetry the contact plane is at
   // rest, so each sphere obeys the test-6 limits: beta = -1 + 3.5 mu (1 + e) v_n / (R w0) for
-  // w0 > 4.2 rad/s (ORACLES 3, test 7). beta from sphere 0's contact point (below its centre).
+  // w0 > 4.2 rad/s (Chung & Ooi 2011, test 7). beta from sphere 0's contact point (below its
+  // centre).
   const double R = 0.1, vn = 0.2, e = 0.5, mu = 0.4;
   for (const CoMaterial mat : {CoMaterial{70e9, 0.33, 2700}, CoMaterial{120e9, 0.35, 8900}}) {
     for (double w0 : {6.0, 10.0, 14.0, 21.0}) {
@@ -173,7 +177,7 @@ TEST(ChungOoi, Test7TwoSpinningSpheres) {
 
 TEST(ChungOoi, Test8SpheresOfDifferentSize) {
   // R1 = 0.1 m at 0.2 m/s with spin w0 onto R2 = 0.5 m at rest with density x 1000 (PFM case
-  // B, same material), e = 0.5, mu = 0.4: test-6 limits with R = R1 (ORACLES 3, test 8).
+  // B, same material), e = 0.5, mu = 0.4: test-6 limits with R = R1 (Chung & Ooi 2011, test 8).
   const double R1 = 0.1, R2 = 0.5, vn = 0.2, e = 0.5, mu = 0.4;
   for (const CoMaterial mat : {CoMaterial{70e9, 0.33, 2700}, CoMaterial{2.5e9, 0.40, 1000}}) {
     for (double w0 : {6.0, 10.0, 14.0, 21.0}) {

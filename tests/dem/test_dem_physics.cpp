@@ -13,9 +13,9 @@ namespace {
 const auto kNoLoad = [](std::size_t, const Vec3&, const Vec3&, double) { return ParticleLoad{}; };
 
 TEST(ContactLaw, EffectivePropertiesAndStepEstimatesMatchOracles) {
-  // ORACLES 2.1: Y = 50 GPa, nu = 0.45 both sides: Y* = 3.1348e10, G* = 5.5617e9 Pa,
-  // beta(0.3) = -0.35786. ORACLES 2.7, d = 0.075 m, rho 2650: Rayleigh 4.862e-5 s, LIGGGHTS
-  // Hertz estimate 2.83e-4 s at v = 2 m/s; elastic pair contact time 2.14e-4 s at 2 m/s.
+  // Johnson (1985) effective moduli: Y = 50 GPa, nu = 0.45 both sides: Y* = 3.1348e10, G*
+  // = 5.5617e9 Pa, beta(0.3) = -0.35786. d = 0.075 m, rho 2650: Rayleigh 4.862e-5 s, LIGGGHTS Hertz
+  // estimate 2.83e-4 s at v = 2 m/s; elastic pair contact time 2.14e-4 s at 2 m/s.
   const ElasticMaterial rock{5e10, 0.45};
   const HertzMindlin hm = make_hertz_mindlin(rock, rock, ContactSpec{});
   EXPECT_NEAR(hm.youngs_eff, 3.1348e10, 1e-4 * 3.1348e10);
@@ -26,7 +26,7 @@ TEST(ContactLaw, EffectivePropertiesAndStepEstimatesMatchOracles) {
   EXPECT_NEAR(c.hertz, 2.83e-4, 0.005 * 2.83e-4);
   const double m = 2650 * sphere_volume(0.075);
   EXPECT_NEAR(hertz_contact_time(hm.youngs_eff, 0.01875, 0.5 * m, 2.0), 2.14e-4, 0.005 * 2.14e-4);
-  // Rigid plane: Y* = Y / (1 - nu^2) = 6.27e10 Pa (ORACLES 2.1).
+  // Rigid plane: Y* = Y / (1 - nu^2) = 6.27e10 Pa (Johnson 1985).
   const ElasticMaterial rigid{std::numeric_limits<double>::infinity(), 0.45};
   EXPECT_NEAR(make_hertz_mindlin(rock, rigid, ContactSpec{}).youngs_eff, 6.27e10, 0.001 * 6.27e10);
 }
@@ -49,9 +49,10 @@ TEST(ContactLaw, HertzForceVanishesAtZeroOverlapAndBadInputIsRefused) {
 TEST(ContactLaw, TangentialSpringLoadingUnloadingHistory) {
   // Mindlin (1949) no-slip tangential stiffness k_t = 8 G* a, a = sqrt(R* d_n), truncated at
   // mu F_n (Coulomb); on reversal the spring unloads with the same k_t from the slip value
-  // (Mindlin & Deresiewicz 1953, in the linear no-slip form of ORACLES 2.3). e = 1: no damping.
-  // Al alloy sphere R = 0.1 m on a rigid plane, d_n = 1e-5 m: G* = E / (2 (2 - nu)(1 + nu)) =
-  // 1.5837e10 Pa, k_t = 1.2670e8 N/m, F_n = 4/3 Y* sqrt(R) d^1.5 = 1025.6 N, mu F_n = 307.7 N.
+  // (Mindlin & Deresiewicz 1953, in the no-slip form of LIGGGHTS `tangential_model_history.h`). e =
+  // 1: no damping. Al alloy sphere R = 0.1 m on a rigid plane, d_n = 1e-5 m: G* = E / (2 (2 - nu)(1
+  // + nu)) = 1.5837e10 Pa, k_t = 1.2670e8 N/m, F_n = 4/3 Y* sqrt(R) d^1.5 = 1025.6 N, mu F_n =
+  // 307.7 N.
   const ElasticMaterial al{70e9, 0.30}, rigid{std::numeric_limits<double>::infinity(), 0.30};
   ContactSpec spec;
   spec.restitution = 1.0;
@@ -226,9 +227,9 @@ TEST(Walls, RollingResistanceStopsARollingSphere) {
   // at v0 on a flat bed decelerates by 5/7 mu_r g and stops after v0^2 / (2 * 5/7 mu_r g)
   // (torque mu_r R m g against the rolling inertia 7/5 m R^2); without resistance it rolls on.
   const double R = 0.1, g = 9.81, v0 = 0.5, mu_r = 0.1;
-  // CDT applies the same torque mu_r (k_n d_n) R* = mu_r R m g while rolling (ORACLES 2.4), so
-  // the same stopping distance; near rest it chatters (torque flips with w), so the final
-  // speed is only small, not zero.
+  // CDT applies the same torque mu_r (k_n d_n) R* = mu_r R m g while rolling (LIGGGHTS
+  // `rolling_model_cdt.h`), so the same stopping distance; near rest it chatters (torque flips with
+  // w), so the final speed is only small, not zero.
   for (int model = 0; model < 3; ++model) {  // none, epsd, cdt
     Particles p;
     p.add_sphere(0, 0, Vec3(0, 0, R - 2e-6), 2 * R, 2650);

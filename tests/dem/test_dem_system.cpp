@@ -155,7 +155,7 @@ TEST(Guards, StepAboveStabilityIsRefusedWithTheLimit) {
   Particles p;
   p.add_sphere(0, 0, Vec3(0, 0, 1), 0.075, 2650);
   DemSpec s;
-  s.time.dem_step = 1e-4;  // Rayleigh time of d = 0.075 m is 4.862e-5 s (ORACLES 2.7)
+  s.time.dem_step = 1e-4;  // Rayleigh time of d = 0.075 m is 4.862e-5 s (LIGGGHTS Rayleigh formula)
   try {
     make_dem_model(s, p);
     FAIL() << "expected InputError";
@@ -195,7 +195,7 @@ TEST(Guards, OverlapNanAndInactiveStones) {
   }
 }
 
-/// The study's gradation (paper_case.json; ORACLES note: printed sizes are radii, here the
+/// The study's gradation (the source study's table 1: printed sizes are radii, here the
 /// diameters of the issue): 277 stones placed without overlap from a seed.
 Particles paper_pour(std::uint64_t seed) {
   const double d[5] = {0.150, 0.226, 0.330, 0.520, 0.586};

@@ -261,8 +261,8 @@ TEST(Cli, PaperSweepDriftGrowsWithCurrentSettlingBarelyChanges) {
 
 TEST(Cli, DragOverrideChangesSettlingAsTheLawsTerminalSpeeds) {
   // --set fluid.drag=koch_hill_cfdem: the study's law settles each stone slower; settling
-  // times scale close to the ratio of terminal speeds (ORACLES.md 4.6: 1.918 vs 1.221 m/s for
-  // a 0.075 m sphere, i.e. 1.57).
+  // times scale close to the ratio of terminal speeds (from the C_D correlation: 1.918 vs 1.221 m/s
+  // for a 0.075 m sphere, i.e. 1.57).
   const fs::path a = scratch("sn"), b = scratch("kh");
   const Json sn = run_sample("single-stone.json", a);
   const Json kh = run_sample("single-stone.json", b, "--set fluid.drag=koch_hill_cfdem");

@@ -53,7 +53,7 @@ std::string head_on(double restitution) {
 
 TEST(ContactCli, DryHeadOnCollisionRestitutionAndMomentum) {
   // Equal masses, central impact: v1' = -e v, v2' = +e v; total momentum stays 0.
-  // The Hertz damping of ORACLES.md 2.2 gives e_out = e_in (table 2.5, limit_force off).
+  // The Hertz damping of Tsuji et al. (1992) gives e_out = e_in (limit_force off).
   for (double e : {1.0, 0.3}) {
     const Json s = run_scene("headon", head_on(e));
     const auto& a = s["stones"][0]["final_velocity"];

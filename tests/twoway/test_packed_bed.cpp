@@ -1,4 +1,4 @@
-// Packed bed (ORACLES 7.4, CFDEM ErgunTestMPI conditions: d = 1 mm, rho = 10 kg/m^3, nu =
+// Packed bed (CFDEMcoupling tutorial ErgunTestMPI conditions: d = 1 mm, rho = 10 kg/m^3, nu =
 // 1.5e-4 m^2/s, eps = 0.451, U = 0.002-0.01 m/s, below minimum fluidisation 0.0145 m/s): the
 // pressure drop the grid builds across a bed of fixed stones equals the drag law's
 //   dp = n beta(eps, U / eps) (U / eps) L / eps,   n = (1 - eps) / V_p

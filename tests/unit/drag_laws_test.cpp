@@ -1,4 +1,4 @@
-// Drag laws against the C_D tables of ORACLES.md 4.3 and 4.5 (values computed there from the
+// Drag laws against C_D tables (values computed from the
 // published formulas; printed to 3-4 significant figures, hence the 0.5 % tolerance).
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ struct Row {
   double sn, kh, hkl, df, hl, ganser, bl, cheng;
 };
 
-// ORACLES.md 4.5, "C_D table for an isolated sphere" (HKL-Benyahia at phi = 1e-6).
+// C_D of an isolated sphere (HKL-Benyahia at phi = 1e-6).
 const Row kTable[] = {
     {0.1, 247.4, 241.1, 240.9, 249.9, 249.9, 245.9, 247.5, 242.8},
     {1, 27.60, 25.09, 24.49, 29.49, 28.47, 26.68, 27.60, 26.62},
@@ -62,7 +62,7 @@ TEST(DragLaws, VoidageDependenceAtRe1e5Oracles43) {
 }
 
 TEST(DragLaws, ShapeCorrectionsAtRe1e5) {
-  // ORACLES.md 4.5: Haider-Levenspiel / Ganser C_D at Re = 1e5 by sphericity (2 digits printed).
+  // Haider & Levenspiel (1989) / Ganser (1993) C_D at Re = 1e5 by sphericity (2 digits printed).
   const double rows[][3] = {
       {0.9, 0.89, 0.95}, {0.8, 1.42, 1.38}, {0.7, 2.01, 1.92}, {0.6, 2.69, 2.66}};
   for (const auto& r : rows) {

@@ -119,7 +119,7 @@ TEST(Scene, ExplicitStonesGroupIntoClassesBySize) {
 }
 
 TEST(Scene, MassGivesEquivalentDiameter) {
-  // paper_case.json: 5 kg at 2831 kg/m^3 is the 0.150 m sphere.
+  // The source study's table 1: 5 kg at 2831 kg/m^3 is the 0.150 m sphere.
   const Scene s = load_scene_text(R"({"water": {"depth": 15},
       "stones": {"gradation": {"table": [{"mass": 5, "density": 2831, "count": 1}]}},
       "release": {"position": [0, 0, 10]}})");

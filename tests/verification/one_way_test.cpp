@@ -1,6 +1,6 @@
-// One-way physics against outside numbers: terminal velocities of ORACLES.md 4.6, the analytic
-// Stokes settling solution, free fall, the quasi-steady drift U H / w_s, and the independence of
-// event times from the integrator step.
+// One-way physics against outside numbers: terminal velocities from the C_D correlations (Schiller
+// & Naumann 1933; Haider & Levenspiel 1989), the analytic Stokes settling solution, free fall, the
+// quasi-steady drift U H / w_s, and the independence of event times from the integrator step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,7 +36,8 @@ Landing drop(const OneWayModel& m, const StoneBody& b, const Vec3& x0, double t_
   return {tr.landing_time, x, v, tr};
 }
 
-// ORACLES.md 4.6: terminal velocities [m/s] of spheres, rho_s 2650, rho 1000, mu 1e-3.
+// Terminal velocities (solved from W^2 = 4 g d (rho_s/rho - 1) / (3 C_D(Re))) [m/s] of spheres,
+// rho_s 2650, rho 1000, mu 1e-3.
 const double kDiameters[] = {0.075, 0.110, 0.160, 0.260, 0.300};
 struct Column {
   DragLaw law;
