@@ -44,6 +44,30 @@ int true_scale_height(int width, double lx, double ly) {
 // so the legend and the colour bar fit beside them and the stones can be told apart.
 constexpr double kMinPlotHeight = 360.0;
 
+// A plan view at true scale over [x0, x1] x [y0, y1]; a narrow strip grows across (about its
+// middle) until the plot is kMinPlotHeight tall, so the legend fits beside it.
+struct PlanExtent {
+  double x0, x1, y0, y1;
+  int width, height;
+  double scale;  // pixels per metre
+};
+
+PlanExtent plan_extent(double x0, double x1, double y0, double y1, int width) {
+  const double min_ly = kMinPlotHeight / pixels_per_metre(width, x1 - x0);
+  if (y1 - y0 < min_ly) {
+    const double grow = 0.5 * (min_ly - (y1 - y0));
+    y0 -= grow;
+    y1 += grow;
+  }
+  return {x0,
+          x1,
+          y0,
+          y1,
+          width,
+          true_scale_height(width, x1 - x0, y1 - y0),
+          pixels_per_metre(width, x1 - x0)};
+}
+
 // Vertical exaggeration of a side view: 1 when the true-scale plot is tall enough, else the
 // smallest of 2, 3, 4, 5, 10, 20, 50 that makes it so.
 double vertical_exaggeration(int width, double lx, double lz) {
@@ -177,14 +201,11 @@ void landing_map(const RunData& r, const std::filesystem::path& png, const Figur
     y0 = std::min(y0, v[1]);
     y1 = std::max(y1, v[1]);
   }
-  const double min_ly = kMinPlotHeight / pixels_per_metre(o.width, x1 - x0);
-  if (y1 - y0 < min_ly) {  // a narrow strip: show more across, keep the true scale
-    const double grow = 0.5 * (min_ly - (y1 - y0));
-    y0 -= grow;
-    y1 += grow;
-  }
-  const int width = o.width, height = true_scale_height(width, x1 - x0, y1 - y0);
-  const double scale = pixels_per_metre(width, x1 - x0);
+  const PlanExtent ext = plan_extent(x0, x1, y0, y1, o.width);
+  y0 = ext.y0;
+  y1 = ext.y1;
+  const int width = ext.width, height = ext.height;
+  const double scale = ext.scale;
   Canvas canvas(width, height);
   vtkNew<vtkChartXY> chart;
   canvas.context_view()->GetScene()->AddItem(chart);
@@ -274,14 +295,11 @@ void flow_plan(const RunData& r, std::size_t frame, const std::filesystem::path&
   const double t = h.time.at(frame);
   double x0 = std::min(r.x0, s.a0), x1 = std::max(r.x1, s.a0 + s.na * s.da);
   double y0 = std::min(r.y0, s.b0), y1 = std::max(r.y1, s.b0 + s.nb * s.db);
-  const double min_ly = kMinPlotHeight / pixels_per_metre(o.width, x1 - x0);
-  if (y1 - y0 < min_ly) {  // a narrow strip: show more across, keep the true scale
-    const double grow = 0.5 * (min_ly - (y1 - y0));
-    y0 -= grow;
-    y1 += grow;
-  }
-  const int width = o.width, height = true_scale_height(width, x1 - x0, y1 - y0);
-  const double scale = pixels_per_metre(width, x1 - x0);
+  const PlanExtent ext = plan_extent(x0, x1, y0, y1, o.width);
+  y0 = ext.y0;
+  y1 = ext.y1;
+  const int width = ext.width, height = ext.height;
+  const double scale = ext.scale;
   Canvas canvas(width, height);
   vtkNew<vtkChartXY> chart;
   canvas.context_view()->GetScene()->AddItem(chart);

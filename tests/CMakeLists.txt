@@ -7,6 +7,7 @@ function(riprap_add_test name label)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main riprap_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     RIPRAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RIPRAP_BINARY="$<TARGET_FILE:riprap>")

@@ -75,17 +75,7 @@ void write_flow_vti(const fs::path& path, const fluid::FlowSnapshot& s) {
 
   vtkNew<vtkXMLImageDataWriter> w;
   w->SetInputData(img);
-  w->WriteToOutputStringOn();
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff();
-  w->SetCompressorTypeToLZ4();
-  w->SetHeaderTypeToUInt64();
-  w->SetIdTypeToInt64();
-  int ok = 0;
-  run_vtk_sequential([&] { ok = w->Write(); });
-  if (ok != 1 || w->GetErrorCode() != 0)
-    throw std::runtime_error("cannot write " + path.string() + " (VTK XML writer failed)");
-  write_text_atomic(path, w->GetOutputString());
+  write_vtk_xml(w, path);
 }
 
 double grid_middle(const fluid::Grid& g, int d) {

@@ -58,23 +58,10 @@ void check_sizes(const dem::Particles& p, const coupling::Frame& f) {
   }
 }
 
-/// Compressed appended raw binary (LZ4), 64-bit headers and ids. VTK writes into memory (its
-/// appended format seeks back to fill in offsets, which on a file costs a flush and an lseek
-/// per array), then the bytes go to disk in one write through a temporary name and a rename.
 void write_polydata(const fs::path& path, vtkPolyData* pd) {
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetInputData(pd);
-  w->WriteToOutputStringOn();
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff();
-  w->SetCompressorTypeToLZ4();
-  w->SetHeaderTypeToUInt64();
-  w->SetIdTypeToInt64();
-  int ok = 0;
-  run_vtk_sequential([&] { ok = w->Write(); });  // see io/vtk_sequential.hpp
-  if (ok != 1 || w->GetErrorCode() != 0)
-    throw std::runtime_error("cannot write " + path.string() + " (VTK XML writer failed)");
-  write_text_atomic(path, w->GetOutputString());
+  write_vtk_xml(w, path);
 }
 
 }  // namespace

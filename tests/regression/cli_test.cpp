@@ -1,7 +1,6 @@
 // The riprap command line as a user meets it: exit codes, broken scenes, determinism, the
 // samples' physics trends and the report.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
@@ -14,33 +13,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shell.hpp"
+
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(RIPRAP_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
+using Result = riprap::test::CommandResult;
+using riprap::test::sh;
+using riprap::test::slurp;
 fs::path scratch(const std::string& name) {
   const fs::path d =
       fs::temp_directory_path() / ("riprap_test_" + name + "_" + std::to_string(getpid()));

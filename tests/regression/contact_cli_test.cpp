@@ -1,7 +1,6 @@
 // Contact mechanics through the CLI (dry mode, "water": null): per-stone final state in
 // summary.json checked against rigid-body collision theory, and a small wet pile on the bed.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
@@ -12,6 +11,8 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+
+#include "shell.hpp"
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
@@ -24,19 +25,12 @@ Json run_scene(const std::string& name, const std::string& text) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   { std::ofstream(dir / "scene.json") << text; }
-  const std::string cmd = std::string(RIPRAP_BINARY) + " run " + (dir / "scene.json").string() +
-                          " --out " + (dir / "out").string() + " --quiet 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
-  std::ifstream f(dir / "out" / "summary.json");
-  std::stringstream ss;
-  ss << f.rdbuf();
+  const auto r = riprap::test::sh("run " + (dir / "scene.json").string() + " --out " +
+                                  (dir / "out").string() + " --quiet");
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string summary = riprap::test::slurp(dir / "out" / "summary.json");
   fs::remove_all(dir);
-  return Json::parse(ss.str());
+  return Json::parse(summary);
 }
 
 std::string head_on(double restitution) {

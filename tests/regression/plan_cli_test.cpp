@@ -1,37 +1,24 @@
 // riprap plan: the planned release puts the load where it was asked to go, checked by running
 // the planned scene as a user would; bad targets are refused with exit 2 naming --target.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "shell.hpp"
+
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(RIPRAP_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
+using Result = riprap::test::CommandResult;
+using riprap::test::sh;
 Json read_json(const fs::path& p) {
   std::ifstream in(p);
   return Json::parse(in);

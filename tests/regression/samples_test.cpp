@@ -3,11 +3,9 @@
 // with assertions on summary.json: stone count, total mass (the request: within one stone),
 // landed share, the sign of the mean downstream drift, and where the stones came to rest.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,25 +13,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shell.hpp"
+
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using riprap::test::slurp;
 
 int run(const std::string& args, std::string& out) {
-  const std::string cmd = std::string(RIPRAP_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = riprap::test::sh(args);
+  out += r.output;
+  return r.code;
 }
 
 TEST(Samples, EverySampleRunsAtSmokeSizeAndPassesItsChecks) {

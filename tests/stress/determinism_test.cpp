@@ -7,11 +7,9 @@
 // run loop, this test says whether that difference reaches the results (docs/outputs.md).
 #include <gtest/gtest.h>
 #include <hdf5.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,29 +19,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shell.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 int run_with_threads(int threads, const fs::path& out, std::string& output) {
-  const std::string cmd = "OMP_NUM_THREADS=" + std::to_string(threads) + " " +
-                          std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
-                          "/samples/paper-2.00.json --out " + out.string() +
-                          " --quiet --set output.report=false 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) output += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = riprap::test::run_command("OMP_NUM_THREADS=" + std::to_string(threads) + " " +
+                                           std::string(RIPRAP_BINARY) + " run " +
+                                           RIPRAP_SOURCE_DIR + "/samples/paper-2.00.json --out " +
+                                           out.string() + " --quiet --set output.report=false");
+  output += r.output;
+  return r.code;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using riprap::test::slurp;
 
 struct Datasets {
   hid_t file;

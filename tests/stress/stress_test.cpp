@@ -8,7 +8,6 @@
 // frame is not in the outputs, so a rise up to kElasticShare of the energy turned over in the run
 // is allowed (Hertz: stored energy 2/5 F delta per contact, tiny against the fall energy).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +19,8 @@
 #include <sstream>
 
 #include "stress_outputs.hpp"
+
+#include "shell.hpp"
 
 namespace riprap::stress {
 namespace {
@@ -39,25 +40,17 @@ struct RunOutput {
   int vtk_files = 0;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using riprap::test::slurp;
 
 RunOutput run_scene(const std::string& scene, const std::string& extra = "") {
   RunOutput r;
   r.dir = fs::temp_directory_path() /
           ("riprap_stress_" + fs::path(scene).stem().string() + "_" + std::to_string(getpid()));
   fs::remove_all(r.dir);
-  const std::string cmd = std::string(RIPRAP_BINARY) + " run " + (kScenes / scene).string() +
-                          " --out " + r.dir.string() + " --quiet " + extra + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int status = p ? pclose(p) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto run = riprap::test::sh("run " + (kScenes / scene).string() + " --out " +
+                                    r.dir.string() + " --quiet " + extra);
+  r.code = run.code;
+  r.output = run.output;
   if (r.code != 0) return r;
   r.summary = Json::parse(slurp(r.dir / "summary.json"));
   scan_summary(r.summary, r.bad);
