@@ -80,8 +80,16 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
     return l;
   }
   const double rho = m.water.density, vol = sphere_volume(2.0 * p_.radius[i]);
-  const Vec3 u = current_velocity(m, x, t);  // one field for every stone (one_way.hpp)
-  const Vec3 dudt = current_acceleration(m, x, t);
+  // One field for every stone (one_way.hpp); a landed stone resting on other landed stones
+  // feels it at its height above the deposit under it, not above the original bed (the
+  // deposit is the bed its wall layer grows on; dem::DemState::support_height).
+  Vec3 xf = x;
+  if (i < dem_state_.support_height.size() && std::isfinite(dem_state_.support_height[i])) {
+    const double zs = m.bed.height(x.x(), x.y()) + dem_state_.support_height[i];
+    if (zs < x.z()) xf.z() = zs;
+  }
+  const Vec3 u = current_velocity(m, xf, t);
+  const Vec3 dudt = current_acceleration(m, xf, t);
   l.drag_coeff = drag_beta(m.drag, {2.0 * p_.radius[i], (u - v).norm(), rho, m.water.viscosity, 1.0,
                                     m.drag_clamps.get()});
   l.fluid_velocity = u;

@@ -12,9 +12,9 @@ void non_finite_error(const Particles& p, std::size_t i, const char* what) {
 }
 
 void substep_error(const Particles& p, std::size_t i, double n, double limit) {
-  throw NumericalError(
-      "too_many_substeps", "stone " + std::to_string(p.id[i]),
-      std::to_string(n) + " substeps needed, /time/max_substeps is " + std::to_string(limit));
+  throw NumericalError("too_many_substeps", "stone " + std::to_string(p.id[i]),
+                       std::to_string(n) + " substeps needed, dem::StepSpec::max_substeps is " +
+                           std::to_string(limit));
 }
 
 double deviation_of(const DemModel& m, const DemState& st, const Particles& p, std::size_t i,

@@ -8,10 +8,10 @@
 //     next first half-kick.
 //  2. Chunks and sub-cycling split (classify). The outer step is cut into chunks short enough
 //     that the fastest awake stone moves at most one Verlet skin per chunk (at most
-//     time.max_chunks). Per chunk, each awake stone gets a deviation bound dev = reach_safety x
-//     |a| dt^2 / 2 + margin x skin from its straight line x + v t (a from its load and last contact
-//     force). Two stones can only meet if their gap is below |v_i - v_j| dt + dev_i + dev_j (a
-//     group sinking together stays apart), a wall if its gap is below |v_i| dt + dev_i; such
+//     StepSpec::max_chunks). Per chunk, each awake stone gets a deviation bound dev = reach_safety
+//     x |a| dt^2 / 2 + margin x skin from its straight line x + v t (a from its load and last
+//     contact force). Two stones can only meet if their gap is below |v_i - v_j| dt + dev_i + dev_j
+//     (a group sinking together stays apart), a wall if its gap is below |v_i| dt + dev_i; such
 //     stones are in *contact mode*; the others fly free. Two sets that cannot meet within the
 //     chunk evolve independently.
 //  3. Contact mode: all contact-mode stones share substeps h = dt / ceil(dt / dt_c) (dt: chunk),
@@ -20,8 +20,8 @@
 //     ORACLES 2.6. Each substep is velocity Verlet (LAMMPS `Verlet::run` order): half-kick,
 //     drift (x += h v, quaternion q += h/2 (0, w) q, renormalised), neighbour check / rebuild
 //     (skin/2 displacement), contact forces (pairs, bed, side walls), loads, half-kick. With
-//     time.load_tolerance > 0 a stone's load is evaluated again only when its velocity or
-//     position changed enough (advance_impl.hpp, mark_load).
+//     StepSpec::load_tolerance (scene /time/dem_load_tolerance) > 0 a stone's load is evaluated
+//     again only when its velocity or position changed enough (advance_impl.hpp, mark_load).
 //  4. Free flight: each free stone sub-cycles on its own with h_i = dt / ceil(dt /
 //     (drag_fraction (m + m_a) / beta)) (one step if beta = 0: gravity alone is exact in
 //     velocity Verlet). No contact search at all.

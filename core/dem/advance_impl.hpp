@@ -227,6 +227,7 @@ bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, d
   st.force[i].setZero();
   st.torque[i].setZero();
   st.touching[i] = 0;
+  st.support_height[i] = std::numeric_limits<double>::quiet_NaN();
   st.wall_history[i].fill(ContactHistory{});
   st.wall_touch[i] = 0;
   st.still_time[i] = 0.0;

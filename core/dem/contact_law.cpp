@@ -1,5 +1,6 @@
 #include "dem/contact_law.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -8,29 +9,49 @@
 
 namespace riprap::dem {
 
-namespace {
-
-void check_material(const ElasticMaterial& m, const std::string& where) {
-  if (!(m.youngs_modulus > 0.0))
-    throw InputError(where + "/youngs_modulus", std::to_string(m.youngs_modulus),
-                     "> 0 Pa (+inf for a rigid body)");
-  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5))
-    throw InputError(where + "/poisson_ratio", std::to_string(m.poisson_ratio), "(-1, 0.5]");
+double shape_rolling_resistance(double sphericity) {
+  // {psi, tan(pivot angle)} of the regular solids resting on a face (contact_law.hpp): psi =
+  // pi^(1/3) (6 V)^(2/3) / A, tan = face inradius / solid inradius.
+  static constexpr std::array<std::array<double, 2>, 6> kSolids{{{0.67113, 1.41421},
+                                                                 {0.80600, 1.00000},
+                                                                 {0.84558, 0.70711},
+                                                                 {0.91048, 0.61803},
+                                                                 {0.93925, 0.38197},
+                                                                 {1.00000, 0.00000}}};
+  if (!(sphericity > kSolids[0][0])) return kSolids[0][1];
+  for (std::size_t k = 1; k < kSolids.size(); ++k) {
+    if (sphericity <= kSolids[k][0]) {
+      const double s = (sphericity - kSolids[k - 1][0]) / (kSolids[k][0] - kSolids[k - 1][0]);
+      return kSolids[k - 1][1] + s * (kSolids[k][1] - kSolids[k - 1][1]);
+    }
+  }
+  return 0.0;
 }
 
-void check_rolling(const RollingLaw& r, const std::string& where) {
+namespace {
+
+// The scene keys the DEM's inputs come from (scene/sections.cpp): every stone, the bed and the
+// walls are of the scene's one rock; only the bed's friction has a key of its own.
+void check_material(const ElasticMaterial& m) {
+  if (!(m.youngs_modulus > 0.0))
+    throw InputError("/material/youngs_modulus", std::to_string(m.youngs_modulus),
+                     "> 0 Pa (+inf for a rigid body)");
+  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5))
+    throw InputError("/material/poisson_ratio", std::to_string(m.poisson_ratio), "(-1, 0.5]");
+}
+
+void check_rolling(const RollingLaw& r) {
   std::visit(
       [&](const auto& law) {
         using T = std::decay_t<decltype(law)>;
         if constexpr (!std::is_same_v<T, RollingNone>) {
           if (!(law.coefficient >= 0.0))
-            throw InputError(where + "/rolling/coefficient", std::to_string(law.coefficient),
-                             ">= 0");
+            throw InputError("/material/rolling_friction", std::to_string(law.coefficient), ">= 0");
         }
         if constexpr (std::is_same_v<T, RollingEpsd>) {
           if (!(law.viscous_damping >= 0.0))
-            throw InputError(where + "/rolling/viscous_damping",
-                             std::to_string(law.viscous_damping), ">= 0");
+            throw InputError("/contact/rolling_damping", std::to_string(law.viscous_damping),
+                             ">= 0");
         }
       },
       r);
@@ -39,14 +60,13 @@ void check_rolling(const RollingLaw& r, const std::string& where) {
 }  // namespace
 
 HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial& b,
-                                const ContactSpec& spec, const char* where) {
-  const std::string w(where);
-  check_material(a, w);
-  check_material(b, w);
+                                const ContactSpec& spec, const char* friction_key) {
+  check_material(a);
+  check_material(b);
   if (!(spec.restitution > 0.0 && spec.restitution <= 1.0))
-    throw InputError(w + "/restitution", std::to_string(spec.restitution), "(0, 1]");
+    throw InputError("/material/restitution", std::to_string(spec.restitution), "(0, 1]");
   if (!(spec.friction >= 0.0))
-    throw InputError(w + "/friction", std::to_string(spec.friction), ">= 0");
+    throw InputError(friction_key, std::to_string(spec.friction), ">= 0");
   // ORACLES 2.1: 1/Y* = sum (1-nu^2)/Y ; 1/G* = sum 2(2-nu)(1+nu)/Y (an infinite Y adds 0).
   const auto inv_y = [](const ElasticMaterial& m) {
     return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
@@ -58,7 +78,7 @@ HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial&
   law.youngs_eff = 1.0 / (inv_y(a) + inv_y(b));
   law.shear_eff = 1.0 / (inv_g(a) + inv_g(b));
   if (!std::isfinite(law.youngs_eff) || !std::isfinite(law.shear_eff))
-    throw InputError(w + "/youngs_modulus", "inf for both bodies", "at least one finite body");
+    throw InputError("/material/youngs_modulus", "inf for both bodies", "at least one finite body");
   const double le = std::log(spec.restitution);
   law.beta = le / std::sqrt(le * le + kPi * kPi);
   law.friction = spec.friction;
@@ -70,9 +90,9 @@ HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial&
 }
 
 ContactModel make_contact_model(const ElasticMaterial& a, const ElasticMaterial& b,
-                                const ContactSpec& spec, const char* where) {
-  check_rolling(spec.rolling, where);
-  return {make_hertz_mindlin(a, b, spec, where), spec.rolling};
+                                const ContactSpec& spec, const char* friction_key) {
+  check_rolling(spec.rolling);
+  return {make_hertz_mindlin(a, b, spec, friction_key), spec.rolling};
 }
 
 CriticalDt critical_dt(const HertzMindlin& law, const ElasticMaterial& stone, double radius,

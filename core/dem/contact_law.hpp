@@ -44,6 +44,21 @@ struct RollingEpsd {
 };
 using RollingLaw = std::variant<RollingNone, RollingCdt, RollingEpsd>;
 
+/// Rolling resistance of a blocky stone's shape, as the mu_r of its volume-equivalent sphere.
+/// A convex block resting on a face does not roll: it must tip over an edge of that face. With
+/// the load F acting through its centroid, at height h_c (the solid's inradius for a regular
+/// solid) above the face, it tips once F h_c exceeds W' e, e the distance from the centroid's
+/// foot to the edge (the face's inradius): F / W' > tan(phi), phi the pivot angle (the pivoting
+/// criterion of Wiberg & Smith 1987, Water Resour. Res. 23:1471-1480; measured on gravel
+/// by Li & Komar 1986, Sedimentology 33:413-423). The sphere of the EPSD / CDT law resists until
+/// F r > mu_r r W', so mu_r = tan(phi) gives the block's threshold (Wensrich & Katterfeld 2012,
+/// Powder Technol. 217:409-417, use rolling resistance as this stand-in for shape). tan(phi) of
+/// the regular solids against their Wadell sphericity psi (computed from their geometry):
+/// tetrahedron 0.671 -> 1.414 (54.7 deg), cube 0.806 -> 1, octahedron 0.846 -> 0.707,
+/// dodecahedron 0.910 -> 0.618, icosahedron 0.939 -> 0.382, sphere 1 -> 0; linear in psi in
+/// between (clamped to the tetrahedron below 0.671). Quarry rock at psi 0.8 gets 1.02.
+double shape_rolling_resistance(double sphericity);
+
 /// What a scene says about one pair type (stone-stone, stone-bed, stone-wall).
 struct ContactSpec {
   double restitution = 0.3;  ///< e in (0, 1] [-]
@@ -78,11 +93,15 @@ struct ContactModel {
 };
 
 /// Builds the pair law of materials a and b (LIGGGHTS createYeff/createGeff/createBetaEff).
-/// Throws InputError (pointer `where`) for e outside (0, 1], mu < 0, nu outside (-1, 0.5].
+/// Throws InputError naming the scene key the value comes from (`/material/...`, the friction's
+/// `friction_key`: `/material/friction`, or `/bed/friction` for the bed) for e outside (0, 1],
+/// mu < 0, nu outside (-1, 0.5].
 HertzMindlin make_hertz_mindlin(const ElasticMaterial& a, const ElasticMaterial& b,
-                                const ContactSpec& spec, const char* where = "/material");
+                                const ContactSpec& spec,
+                                const char* friction_key = "/material/friction");
 ContactModel make_contact_model(const ElasticMaterial& a, const ElasticMaterial& b,
-                                const ContactSpec& spec, const char* where = "/material");
+                                const ContactSpec& spec,
+                                const char* friction_key = "/material/friction");
 
 /// Time-step estimates of ORACLES 2.6 for a stone of the given radius, density and material.
 struct CriticalDt {

@@ -26,23 +26,28 @@ void check_positive(double v, const char* key, const char* allowed) {
   if (!(v > 0.0) || !std::isfinite(v)) throw InputError(key, std::to_string(v), allowed);
 }
 
+// Inputs with a scene key are named by its JSON pointer (/time/dem_step, ...); the fixed
+// parameters a scene cannot set are named by their struct field (dem::StepSpec::...), so no
+// message points at a key that does not exist (tests/unit/docs_keys_test.cpp checks both).
 void check_step_spec(const StepSpec& t) {
   if (!(t.dem_step >= 0.0) || !std::isfinite(t.dem_step))
     throw InputError("/time/dem_step", std::to_string(t.dem_step), ">= 0 s (0 = automatic)");
-  check_positive(t.rayleigh_fraction, "/time/rayleigh_fraction", "(0, 1]");
-  check_positive(t.hertz_fraction, "/time/hertz_fraction", "(0, 1]");
-  check_positive(t.drag_fraction, "/time/drag_fraction", "> 0");
-  check_positive(t.min_step, "/time/min_step", "> 0 s");
+  check_positive(t.rayleigh_fraction, "dem::StepSpec::rayleigh_fraction", "(0, 1]");
+  check_positive(t.hertz_fraction, "dem::StepSpec::hertz_fraction", "(0, 1]");
+  check_positive(t.drag_fraction, "dem::StepSpec::drag_fraction", "> 0");
+  check_positive(t.min_step, "dem::StepSpec::min_step", "> 0 s");
   if (t.rayleigh_fraction > 1.0)
-    throw InputError("/time/rayleigh_fraction", std::to_string(t.rayleigh_fraction), "(0, 1]");
+    throw InputError("dem::StepSpec::rayleigh_fraction", std::to_string(t.rayleigh_fraction),
+                     "(0, 1]");
   if (!(t.reach_safety >= 1.0))
-    throw InputError("/time/reach_safety", std::to_string(t.reach_safety), ">= 1");
+    throw InputError("dem::StepSpec::reach_safety", std::to_string(t.reach_safety), ">= 1");
   if (!(t.load_tolerance >= 0.0) || !(t.load_tolerance < 1.0))
-    throw InputError("/time/load_tolerance", std::to_string(t.load_tolerance), "[0, 1)");
-  check_positive(t.margin, "/time/margin", "> 0 (fraction of the Verlet skin)");
-  if (t.max_chunks <= 0) throw InputError("/time/max_chunks", std::to_string(t.max_chunks), "> 0");
+    throw InputError("/time/dem_load_tolerance", std::to_string(t.load_tolerance), "[0, 1)");
+  check_positive(t.margin, "dem::StepSpec::margin", "> 0 (fraction of the Verlet skin)");
+  if (t.max_chunks <= 0)
+    throw InputError("dem::StepSpec::max_chunks", std::to_string(t.max_chunks), "> 0");
   if (t.max_substeps <= 0)
-    throw InputError("/time/max_substeps", std::to_string(t.max_substeps), "> 0");
+    throw InputError("dem::StepSpec::max_substeps", std::to_string(t.max_substeps), "> 0");
 }
 
 }  // namespace
@@ -51,17 +56,18 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
   check_step_spec(spec.time);
   DemModel m;
   m.stone = spec.stone;
-  m.stone_stone = make_contact_model(spec.stone, spec.stone, spec.stone_stone, "/contact");
-  m.stone_bed = make_contact_model(spec.stone, spec.bed_material, spec.stone_bed, "/bed/contact");
+  m.stone_stone =
+      make_contact_model(spec.stone, spec.stone, spec.stone_stone, "/material/friction");
+  m.stone_bed = make_contact_model(spec.stone, spec.bed_material, spec.stone_bed, "/bed/friction");
   m.stone_wall =
-      make_contact_model(spec.stone, spec.wall_material, spec.stone_wall, "/walls/contact");
+      make_contact_model(spec.stone, spec.wall_material, spec.stone_wall, "/material/friction");
   m.bed = spec.bed;
   m.bed_surface = spec.bed_surface;
   if (m.bed_surface) m.bed.reset();
   if (m.bed) {
     const double nn = m.bed->normal.norm();
     if (!(nn > 0.0) || !std::isfinite(nn))
-      throw InputError("/bed/normal", "zero or non-finite", "a non-zero vector");
+      throw InputError("dem::DemSpec::bed", "zero or non-finite", "a non-zero vector");
     m.bed->normal /= nn;
   }
   m.walls = spec.walls;
@@ -78,11 +84,11 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
     for (double v : m.sleep.rest_speed)
       if (!(v >= 0.0) || !std::isfinite(v))  // 0: the stone never sleeps
         throw InputError("/contact/sleep", "rest speed " + std::to_string(v), ">= 0 m/s");
-    check_positive(m.sleep.force_fraction, "/contact/sleep_force_fraction", "> 0");
-    check_positive(m.sleep.load_fraction, "/contact/sleep_load_fraction", "> 0");
+    check_positive(m.sleep.force_fraction, "dem::SleepSpec::force_fraction", "> 0");
+    check_positive(m.sleep.load_fraction, "dem::SleepSpec::load_fraction", "> 0");
   }
   m.overlap_limit = spec.overlap_limit;
-  check_positive(spec.overlap_limit, "/contact/overlap_limit", "> 0");
+  check_positive(spec.overlap_limit, "dem::DemSpec::overlap_limit", "> 0");
   m.r_min = std::numeric_limits<double>::infinity();
   m.rayleigh_min = std::numeric_limits<double>::infinity();
   const auto& hm = std::get<HertzMindlin>(m.stone_stone.law);
@@ -97,7 +103,7 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
   }
   m.skin = spec.skin > 0.0 ? spec.skin : spec.skin_fraction * 2.0 * m.r_max;
   if (!(m.skin > 0.0) && p.size() > 0)
-    throw InputError("/contact/skin_fraction", std::to_string(spec.skin_fraction), "> 0");
+    throw InputError("dem::DemSpec::skin_fraction", std::to_string(spec.skin_fraction), "> 0");
   if (spec.time.dem_step > 0.0 && p.size() > 0 && spec.time.dem_step > m.rayleigh_min)
     throw InputError("/time/dem_step", fmt_g(spec.time.dem_step),
                      "<= " + fmt_g(m.rayleigh_min) +
@@ -137,6 +143,7 @@ void DemState::resize(const Particles& p) {
   landing_position.resize(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
   touching.resize(n, 0);
   contact_mode.resize(n, 0);
+  support_height.resize(n, std::numeric_limits<double>::quiet_NaN());
   sleeping.resize(n, 0);
   still_time.resize(n, 0.0);
   sleep_load.resize(n, Vec3::Zero());
@@ -166,6 +173,7 @@ void restore(ArchiveReader& ar, ParticleLoad& l) {
   ar.get(l.torque);
 }
 
+// Layout 3 (session 4): + support_height (the deposit height reference).
 // Layout 2 (session 2): + sleeping, still_time, sleep_load (sleep state) and load_ref (lazy
 // contact-mode loads; kept although rebuilt when a stone enters contact mode, so a resume
 // never depends on that).
@@ -186,7 +194,7 @@ void restore(ArchiveReader& ar, LoadRef& r) {
 }
 
 void save(ArchiveWriter& ar, const DemState& s) {
-  ar.begin("dem::DemState", 2);
+  ar.begin("dem::DemState", 3);
   save(ar, s.pairs);
   save(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -211,10 +219,11 @@ void save(ArchiveWriter& ar, const DemState& s) {
   ar.put(s.still_time);
   ar.put(s.sleep_load);
   ar.put_structs("dem::LoadRef", 1, s.load_ref);
+  ar.put(s.support_height);
 }
 
 void restore(ArchiveReader& ar, DemState& s) {
-  ar.begin("dem::DemState", 2);
+  ar.begin("dem::DemState", 3);
   restore(ar, s.pairs);
   restore(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -239,6 +248,7 @@ void restore(ArchiveReader& ar, DemState& s) {
   ar.get(s.still_time);
   ar.get(s.sleep_load);
   ar.get_structs("dem::LoadRef", 1, s.load_ref);
+  ar.get(s.support_height);
 }
 
 }  // namespace riprap::dem

@@ -167,6 +167,13 @@ struct DemState {
   std::vector<Vec3> landing_position;      ///< centre at landing [m]
   std::vector<std::uint8_t> touching;      ///< 1 if the stone touched anything at the last substep
   std::vector<std::uint8_t> contact_mode;  ///< 1 if the stone took contact steps last call
+  /// Height of a landed stone's centre above the local surface it rests on [m]: the largest
+  /// vertical distance from its centre down to a contact point with the bed (the bed distance)
+  /// or with a landed stone below its centre, (r_i - overlap/2) n_z, at the last substep. So a
+  /// stone on the flat bed gets r, one on top of a deposit its height above the stones under it,
+  /// not above the original bed. NaN while it rests on nothing landed (sinking, free flight);
+  /// frozen while asleep. The coupling measures the bed layer of the current from it.
+  std::vector<double> support_height;
   // Sleeping (only with DemModel::sleep.enabled):
   std::vector<std::uint8_t> sleeping;  ///< 1: at rest, frozen (v = w = 0), an obstacle for others
   std::vector<double> still_time;      ///< how long the rest criterion has held [s]

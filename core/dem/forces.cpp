@@ -94,6 +94,13 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
         else if (std::isnan(st.landing_time[j]) && landed(st, i))
           stamp_landing(st, p, j, overlap, vn, dt, t);
       }
+      // Deposit height reference: a landed stone resting on a landed stone below it.
+      if (!std::isnan(st.landing_time[i]) && !std::isnan(st.landing_time[j])) {
+        if (g.n.z() > 0.0)
+          st.support_height[i] = std::fmax(st.support_height[i], g.arm_i * g.n.z());
+        else if (g.n.z() < 0.0 && !st.sleeping[j])  // a sleeper's stays frozen
+          st.support_height[j] = std::fmax(st.support_height[j], -g.arm_j * g.n.z());
+      }
       fi += c.force;
       ti += c.torque_i;
       any = true;
@@ -164,6 +171,7 @@ std::size_t wall_loop(const BedLaw& bl, const BedRoll& br, const WallLaw& wl, co
     st.force[i].setZero();
     st.torque[i].setZero();
     st.touching[i] = 0;
+    st.support_height[i] = std::numeric_limits<double>::quiet_NaN();
     const Vec3& x = p.x[i];
     // A heightmap bed: contact with its tangent plane at the closest point (bed_surface.hpp).
     const BedSurface::Nearest b =
@@ -173,6 +181,8 @@ std::size_t wall_loop(const BedLaw& bl, const BedRoll& br, const WallLaw& wl, co
       ++n;
       if (std::isnan(st.landing_time[i]))
         stamp_landing(st, p, i, p.radius[i] - b.distance, -p.v[i].dot(b.normal), dt, t);
+      // On the bed: the centre's height above it (vertical, as the current's profile).
+      st.support_height[i] = b.normal.z() > 0.1 ? b.distance / b.normal.z() : b.distance;
     }
     for (int a = 0; sides && a < 2; ++a) {
       n += wall_contact(wl, wr, p, st, i, Vec3::Unit(a), x[a] - lo[a], kXMin + 2 * a, dt, lim);
@@ -223,9 +233,9 @@ double contact_step(const DemModel& m, const DemState& st, const Particles& p, d
   }
   if (!(dt >= m.time.min_step))
     throw NumericalError("step_too_small", "stone " + std::to_string(p.id[worst]),
-                         "contact step " + std::to_string(dt) + " s below /time/min_step " +
-                             std::to_string(m.time.min_step) + " s (v_max " +
-                             std::to_string(v_max) + " m/s)");
+                         "contact step " + std::to_string(dt) +
+                             " s below dem::StepSpec::min_step " + std::to_string(m.time.min_step) +
+                             " s (v_max " + std::to_string(v_max) + " m/s)");
   return dt;
 }
 

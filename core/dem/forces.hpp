@@ -15,7 +15,7 @@ void contact_forces(const DemModel& m, DemState& st, const Particles& p, double 
 
 /// Contact step for the current contact set: the fixed /time/dem_step, or the smaller of
 /// rayleigh_fraction x Rayleigh time of its smallest stone and hertz_fraction x the Hertz
-/// estimate at relative speed v_max. Throws NumericalError below time.min_step.
+/// estimate at relative speed v_max. Throws NumericalError below StepSpec::min_step.
 double contact_step(const DemModel& m, const DemState& st, const Particles& p, double v_max);
 
 /// Splits the awake active stones into contact mode (st.members, st.contact_mode = 1) and free

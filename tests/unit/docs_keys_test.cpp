@@ -5,6 +5,7 @@
 // parent ("rolling" is a string, so /contact/rolling/model cannot exist) or an unknown key fails.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -83,6 +84,32 @@ std::set<std::string> dem_md_keys() {
   return keys;
 }
 
+// Every JSON pointer that a string literal in core/dem names (error messages: InputError keys,
+// guard texts), outside comments: a token starting with '/' at the start of the literal or after
+// a space ("/time/dem_step", "... below /time/min_step ..."). The DEM names the fixed parameters
+// a scene cannot set by their struct field (dem::StepSpec::...), never by a made-up pointer.
+std::set<std::string> dem_code_pointers() {
+  std::set<std::string> keys;
+  static const std::regex literal("\"([^\"\\\\]*)\"");
+  static const std::regex pointer("(?:^|\\s)(/[a-z_]+(?:/[a-z_0-9]+)*)");
+  const std::filesystem::path dir = std::filesystem::path(RIPRAP_SOURCE_DIR) / "core" / "dem";
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    const std::string ext = f.path().extension().string();
+    if (ext != ".cpp" && ext != ".hpp") continue;
+    for (auto l : lines_of("core/dem/" + f.path().filename().string())) {
+      if (const auto c = l.find("//"); c != std::string::npos) l.erase(c);
+      for (auto it = std::sregex_iterator(l.begin(), l.end(), literal);
+           it != std::sregex_iterator(); ++it) {
+        const std::string text = (*it)[1];
+        for (auto p = std::sregex_iterator(text.begin(), text.end(), pointer);
+             p != std::sregex_iterator(); ++p)
+          keys.insert((*p)[1]);
+      }
+    }
+  }
+  return keys;
+}
+
 // "" when the parser knows the key; else what it said.
 std::string probe(const std::string& pointer) {
   std::string path = pointer.substr(1);
@@ -109,6 +136,13 @@ TEST(DocsKeys, EveryKeyTheDocsShowIsASceneKey) {
   EXPECT_NE(probe("/contact/rolling/model"), "");
   EXPECT_NE(probe("/bed/material"), "");
   EXPECT_EQ(probe("/contact/rolling"), "");
+}
+
+TEST(DocsKeys, EveryPointerTheDemCodeNamesIsASceneKey) {
+  const auto code = dem_code_pointers();
+  EXPECT_GT(code.size(), 10u);  // the literals were found
+  EXPECT_TRUE(code.count("/time/dem_load_tolerance")) << "the scan missed a known key";
+  for (const auto& k : code) EXPECT_EQ(probe(k), "") << "core/dem names " << k;
 }
 
 }  // namespace
