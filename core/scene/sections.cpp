@@ -282,8 +282,14 @@ void read_contact(const ObjectReader& top, Scene& s) {
   c.limit_total = limit_total;
   // Rolling resistance also resists spin about the contact normal (LIGGGHTS `torsionTorque on`):
   // without it a stone spinning about the bed normal never comes to rest.
-  if (rolling == "epsd") c.rolling = dem::RollingEpsd{m.rolling_friction, rolling_damping, true};
-  if (rolling == "cdt") c.rolling = dem::RollingCdt{m.rolling_friction, true};
+  // Rock does not roll like a sphere: it has to tip over an edge, whichever of the surface's
+  // rolling friction and its shape's pivot (dem::shape_rolling_resistance) is larger holds it.
+  // Spheres keep the material's value.
+  const double mu_r = s.stones.rock ? std::max(m.rolling_friction,
+                                               dem::shape_rolling_resistance(s.stones.sphericity))
+                                    : m.rolling_friction;
+  if (rolling == "epsd") c.rolling = dem::RollingEpsd{mu_r, rolling_damping, true};
+  if (rolling == "cdt") c.rolling = dem::RollingCdt{mu_r, true};
   d.stone_stone = d.stone_wall = c;
   d.stone_bed = c;
   if (s.bed.friction >= 0.0) d.stone_bed.friction = s.bed.friction;

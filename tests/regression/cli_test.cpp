@@ -247,9 +247,17 @@ TEST(Cli, PaperSweepDriftGrowsWithCurrentSettlingBarelyChanges) {
     const double t2 = mean(point.back(), c, "settling_time");
     EXPECT_LT(t2 / t1 - 1.0, 0.01) << "class " << c;
   }
-  // Point particles at 2 m/s: each stone's drift lies below the quasi-steady U H / w_s of its
-  // fall height (spin-up lag) and above 60 % of it.
-  for (const auto& st : point.back()["stones"]) {
+  // Point particles at 2 m/s under Schiller-Naumann (the single-stone result of
+  // tests/verification/one_way_test.cpp): each stone's drift lies below the quasi-steady
+  // U H / w_s of its fall height (the horizontal spin-up lag outweighs the vertical one) and
+  // above 60 % of it. Under the samples' KochHill (C_D ~ 1.09 down to low Re) the two lags
+  // nearly cancel (one stone at 1.0007 of the bound), so the upper bound is no law there.
+  const fs::path sn_out = scratch("sweep-sn");
+  const Json sn = run_sample("paper-2.00.json", sn_out,
+                             "--set contact.model=none --set output.vtk=false "
+                             "--set fluid.drag=schiller_naumann");
+  fs::remove_all(sn_out);
+  for (const auto& st : sn["stones"]) {
     if (st["status"] != "landed") continue;
     const double fall =
         st["water_entry_point"][2].get<double>() - 0.5 * st["diameter"].get<double>();

@@ -259,4 +259,54 @@ TEST(ContactCli, StoneOnTheBedRollsOnlyAboveTheRollingResistanceThreshold) {
   EXPECT_GT(uniform, 0.3);
 }
 
+/// Ganser (1993) C_D at sphericity psi (isometric particles; the form ORACLES' sources give).
+double ganser_cd(double re, double psi) {
+  const double k1 = 3.0 / (1.0 + 2.0 / std::sqrt(psi));
+  const double k2 = std::pow(10.0, 1.8148 * std::pow(-std::log10(psi), 0.5743));
+  const double rk = re * k1 * k2;
+  return k2 * (24.0 / rk * (1.0 + 0.1118 * std::pow(rk, 0.6567)) + 0.4305 / (1.0 + 3305.0 / rk));
+}
+
+TEST(ContactCli, QuarryRockOnTheBedHoldsWhereASphereRollsAndMovesNearIsbash) {
+  // Rock does not roll like a sphere: a block must tip over an edge, tan(pivot) = 1.02 at
+  // sphericity 0.8 (dem::shape_rolling_resistance), above the friction 0.5, so a quarry-rock
+  // stone on the flat bed first slides, once F_D > mu W'. Its depth-mean threshold follows as in
+  // the sphere test above, with C_D from Ganser (1993) at psi = 0.8 (the rock default drag),
+  // and lies near Isbash's (1936) U_c = 0.86 sqrt(2 g Delta d) for exposed stones.
+  const double d = 0.3, r = 0.15, rho = 1000, rho_s = 2650, g = 9.81, mu = 0.5;
+  const double H = 5.0, z0 = 0.1 / 30.0, kPi = 3.14159265358979;
+  const double w = (rho_s - rho) * g * kPi * d * d * d / 6.0;
+  const double a = std::log(H / z0) - 1.0 + z0 / H;
+  const double f = 1.0 - z0 * std::exp(a) / (a * H);
+  double u_c = 1.5;  // near-bed speed at the threshold, C_D at its own Re (fixed point)
+  for (int k = 0; k < 50; ++k)
+    u_c = std::sqrt(mu * w / (0.5 * rho * ganser_cd(u_c * d / 1e-6, 0.8) * kPi * r * r));
+  const double U_c = u_c * f * a / std::log(r / z0);
+  const double isbash = 0.86 * std::sqrt(2.0 * g * (rho_s / rho - 1.0) * d);
+  const auto travel = [&](double u, const char* shape) {
+    std::string scene = stone_on_bed(u, "log");
+    scene.replace(scene.find(R"("shape": "sphere")"), 17, shape);
+    // Statics only: no sleeping (a sphere just above its threshold can fall asleep while it
+    // starts to roll; see the note of session 4).
+    const std::string c = R"("model": "hertz_mindlin")";
+    scene.replace(scene.find(c), c.size(), c + R"(, "sleep": false)");
+    const Json s = run_scene("rock", scene);
+    EXPECT_EQ(s["run"]["exited"], 0);
+    const auto& x = s["stones"][0]["final_position"];
+    return std::hypot(x[0].get<double>(), x[1].get<double>());
+  };
+  const char* rock = R"("shape": {"rock": {"sphericity": 0.8}})";
+  const char* sphere = R"("shape": "sphere")";
+  const double rock_below = travel(0.9 * U_c, rock), rock_above = travel(1.25 * U_c, rock);
+  const double sphere_below = travel(0.9 * U_c, sphere);
+  std::printf(
+      "rock U_c = %.3f m/s (Isbash exposed %.3f): travel %.2e m at 0.9 U_c, %.3f m at 1.25 U_c; "
+      "a sphere at 0.9 U_c: %.3f m\n",
+      U_c, isbash, rock_below, rock_above, sphere_below);
+  EXPECT_LT(rock_below, 1e-3);
+  EXPECT_GT(rock_above, 0.3);
+  EXPECT_GT(sphere_below, 0.3);  // the sphere's own threshold is 1.90 m/s (test above)
+  EXPECT_NEAR(U_c / isbash, 1.0, 0.15);
+}
+
 }  // namespace
