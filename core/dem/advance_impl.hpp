@@ -142,15 +142,26 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
                    const std::vector<Vec3>& x0, const std::vector<Vec3>& v0, Loads& loads,
                    AdvanceStats& s) {
   if (st.members.empty()) return true;
-  double v_max = 0.0;
+  // Bound on the closing speed of any contact within the chunk: |v_i - v_j| <= |v_i| + |v_j|
+  // <= v1 + v2, the two largest speeds of the members (a sleeper is at rest; the bed and walls
+  // are at rest), each grown by its external acceleration over the chunk. Before: 2 v1, which
+  // overstates the usual case of one fast stone arriving at a deposit at rest by up to 2x (the
+  // Hertz step goes as v^-1/5: 15 % more substeps).
+  double v1 = 0.0, v2 = 0.0;
   for (auto i : st.members) {
     const ParticleLoad& l = st.load[i];
     // External loads only: contacts redistribute the approach speed, they do not raise it.
     const Vec3 a =
         (l.force + l.drag_coeff * (l.fluid_velocity - p.v[i])) / (p.mass[i] + l.added_mass);
-    v_max = std::max(v_max, p.v[i].norm() + a.norm() * dt_outer);
+    const double v = p.v[i].norm() + a.norm() * dt_outer;
+    if (v > v1) {
+      v2 = v1;
+      v1 = v;
+    } else if (v > v2) {
+      v2 = v;
+    }
   }
-  const double dtc = contact_step(m, st, p, 2.0 * v_max);
+  const double dtc = contact_step(m, st, p, v1 + v2);
   const double nd = std::ceil(dt_outer / dtc * (1.0 - 1e-12));
   if (!(nd <= static_cast<double>(m.time.max_substeps)))
     substep_error(p, st.members.front(), nd, static_cast<double>(m.time.max_substeps));
@@ -286,8 +297,17 @@ void advance_chunk(const DemModel& m, DemState& st, Particles& p, double dt, Loa
   if (m.sleep.enabled) wake_on_load_change(m, st, p, s);
   const std::size_t sleeps0 = s.sleeps, wakes0 = s.wakes;
   bool all_contact = !m.time.free_flight;
-  Snapshot snap;
-  if (!all_contact) snap = {p.x, p.v, p.omega, p.q, st};
+  // The roll-back copy is needed in about one chunk in a thousand; its buffers are kept between
+  // calls (copy-assignment reuses their capacity), so a chunk costs a copy, not fresh
+  // allocations and page faults of a full DemState (barge-300t: 7 % of the run time).
+  thread_local Snapshot snap;
+  if (!all_contact) {
+    snap.x = p.x;
+    snap.v = p.v;
+    snap.omega = p.omega;
+    snap.q = p.q;
+    snap.st = st;
+  }
   std::vector<double> dev(n, 0.0);
   for (;;) {
     if (!all_contact)
