@@ -7,6 +7,7 @@
 #include "analysis/placement.hpp"
 #include "common/error.hpp"
 #include "common/stats.hpp"
+#include "io/campaign_summary.hpp"
 #include "scene/gradation_report.hpp"
 
 namespace riprap::io {
@@ -446,6 +447,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
     run["design"] = design_json(sc, sim);
     run["placement"] = placement_json(sc, sim);
   }
+  if (sc.campaign.enabled()) run["campaign"] = campaign_json(sc, sim);
 
   OrderedJson out;
   out["riprap"] = {{"version", RIPRAP_VERSION}, {"summary_schema", 1}};

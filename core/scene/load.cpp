@@ -143,7 +143,7 @@ Scene parse(const Json& j, const std::filesystem::path& base_dir) {
   const ObjectReader top(
       j, "",
       {"name", "description", "seed", "gravity", "water", "current", "domain", "bed", "material",
-       "stones", "release", "fluid", "contact", "time", "output", "check", "design"});
+       "stones", "release", "fluid", "contact", "time", "output", "check", "design", "campaign"});
   // "check": what the sample tests assert (tests/regression/samples_test.cpp); not read here.
   schema_hint(top.ptr("check"), {{"type", "object"}});
   Scene s;
@@ -164,6 +164,7 @@ Scene parse(const Json& j, const std::filesystem::path& base_dir) {
   read_domain(top, s);   // default extent follows the release point
   read_design(top, s);
   cross_check(top, s);
+  read_campaign(top, s);  // after the checks of the release it repeats
   s.resolved_json = j.dump(2);
   return s;
 }

@@ -379,6 +379,7 @@ std::vector<coupling::StoneInit> side_dump_stones(const Scene& s) {
 }  // namespace
 
 std::vector<coupling::StoneInit> make_stones(const Scene& s) {
+  if (s.campaign.enabled()) return campaign_plan(s).stones;
   if (s.release.preset == Preset::grab) return grab_stones(s);
   if (s.release.preset == Preset::side_dump) return side_dump_stones(s);
   if (s.release.preset == Preset::barge) return barge_stones(s);

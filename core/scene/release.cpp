@@ -113,6 +113,24 @@ void check_key_uses(const ObjectReader& r, Preset preset) {
   }
 }
 
+}  // namespace
+
+double barge_load_volume(const Scene& s, double mass) {
+  double rho = 0.0, n = 0.0;  // volume-weighted rock density of the gradation
+  for (const auto& c : s.stones.classes) {
+    rho += c.count * c.density * sphere_volume(c.diameter);
+    n += c.count * sphere_volume(c.diameter);
+  }
+  if (s.stones.continuous()) {
+    rho = s.stones.gradation.density;
+    n = 1.0;
+  }
+  if (n <= 0.0) throw InputError("/stones/gradation", "missing", "a gradation table for the load");
+  return mass / (rho / n) / (1.0 - s.release.porosity);
+}
+
+namespace {
+
 // Barge: "position" is the hold's plan centre [x, y]; the doors are at z = depth - draft.
 void read_barge(const ObjectReader& r, Scene& s) {
   ReleaseSpec& rel = s.release;
@@ -140,19 +158,7 @@ void read_barge(const ObjectReader& r, Scene& s) {
   if (r.given("load_volume")) {
     rel.load_volume = r.number("load_volume", Range::positive("m^3"));
   } else {
-    double rho = 0.0, n = 0.0;  // volume-weighted rock density of the gradation
-    for (const auto& c : s.stones.classes) {
-      rho += c.count * c.density * sphere_volume(c.diameter);
-      n += c.count * sphere_volume(c.diameter);
-    }
-    if (s.stones.continuous()) {
-      rho = s.stones.gradation.density;
-      n = 1.0;
-    }
-    if (n <= 0.0)
-      throw InputError("/stones/gradation", "missing", "a gradation table for the load");
-    rel.load_volume =
-        r.number("load_mass", Range::positive("kg")) / (rho / n) / (1.0 - rel.porosity);
+    rel.load_volume = barge_load_volume(s, r.number("load_mass", Range::positive("kg")));
   }
   const double hold = rel.hold_length * rel.hold_width * rel.hold_height;
   if (rel.load_volume > hold) {

@@ -134,6 +134,25 @@ struct DesignSpec {
   double map_cell_size = 0.0;  ///< thickness map cell [m]; 0: auto (2 x median resting diameter)
 };
 
+/// One throw of a campaign: where the vessel opens (after the positioning scatter) and its load.
+struct CampaignThrow {
+  double x = 0.0, y = 0.0;                  ///< release position in plan [m] (as thrown)
+  double planned_x = 0.0, planned_y = 0.0;  ///< before the positioning scatter [m]
+  double load_mass = 0.0;                   ///< barge load [kg]; 0: the release's own load
+  std::string pointer;                      ///< the scene key that placed this throw (for errors)
+};
+
+/// The "campaign" section (scene/campaign.cpp, docs/scene.md): many throws of the scene's release
+/// in the order the vessel works; each opens when the one before has come to rest, onto its
+/// deposit (one run: resting stones stay in the DEM as the bed and sleep until touched).
+struct CampaignSpec {
+  std::string pattern;                ///< transect | grid | buoy | list; empty: no campaign
+  std::vector<CampaignThrow> throws;  ///< in the order thrown
+  double scatter = 0.0;               ///< positioning error, standard deviation per axis [m]
+  double interval = 0.0;              ///< [s] between openings; 0: auto (campaign.cpp)
+  bool enabled() const { return !throws.empty(); }
+};
+
 struct Scene {
   std::string name = "riprap scene";
   std::string description;
@@ -155,6 +174,7 @@ struct Scene {
   TimeSpec time;
   OutputSpec output;
   DesignSpec design;
+  CampaignSpec campaign;
   std::filesystem::path base_dir;  ///< folder of the scene file: relative paths start there
   std::string resolved_json;       ///< the scene as run (overrides applied, comments stripped)
 };
@@ -167,8 +187,32 @@ Scene load_scene_file(const std::filesystem::path& path,
 Scene load_scene_text(const std::string& text, const std::vector<std::string>& overrides = {},
                       const std::filesystem::path& base_dir = ".");
 
-/// Initial stones of the scene's release preset (ids 0..N-1 in class order).
+/// Initial stones of the scene's release preset (ids 0..N-1 in class order); with a campaign,
+/// every throw's stones in the order thrown (campaign_plan).
 std::vector<coupling::StoneInit> make_stones(const Scene& s);
+
+/// A campaign expanded into its throws: throw k is the scene's release at the throw's position
+/// (and load), seeded per throw, opening at start_time + k x interval; its stones are
+/// stones[first, first + count).
+struct CampaignPlan {
+  struct Throw {
+    double x = 0.0, y = 0.0;  ///< release position [m]
+    double open_time = 0.0;   ///< first release of the throw [s]
+    double load_mass = 0.0;   ///< mass of its stones [kg]
+    std::size_t first = 0, count = 0;
+  };
+  std::vector<Throw> throws;
+  double interval = 0.0;  ///< [s] between openings (as given or auto)
+  bool interval_auto = false;
+  double first_throw_span = 0.0;  ///< auto: first release to last landing of throw 0, fast tier [s]
+  std::vector<coupling::StoneInit> stones;
+};
+/// Bulk volume [m^3] of a barge load of `mass` [kg] of the scene's gradation at the release's
+/// porosity (volume-weighted rock density).
+double barge_load_volume(const Scene& s, double mass);
+/// Throws InputError naming the campaign key of a throw whose release does not fit (a barge
+/// track leaving the domain, a load larger than the hold).
+CampaignPlan campaign_plan(const Scene& s);
 /// The one-way model and run controls of the scene.
 coupling::OneWayModel make_one_way_model(const Scene& s);
 coupling::RunControls make_run_controls(const Scene& s);
