@@ -84,6 +84,11 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--set", plan.overrides, "Override one key: key.path=value (repeatable)");
   plan_cmd->add_option("--tolerance", plan.tolerance,
                        "Accepted distance of the centroid from the target [m] (default 0.05)");
+  plan_cmd
+      ->add_option("--objective", plan.objective,
+                   "centroid (default: the resting mass centroid on the target) or share (the "
+                   "largest share of the mass resting inside the design area)")
+      ->check(CLI::IsMember({"centroid", "share"}));
   plan_cmd->add_flag("--quiet,-q", plan.quiet, "No progress");
 
   try {

@@ -10,18 +10,28 @@
 // stones stop at first bed contact), then the answer is confirmed at the scene's own fidelity
 // and, if that misses by more than the tolerance, corrected there with the same update, the
 // fast tier's J as the start.
+// Objective "share" (maximise the mass share resting inside the design area): the share is a
+// step function of the release point (whole stones cross the polygon's edge), so it has no
+// useful gradient; a compass search (Kolda, Lewis & Torczon 2003, SIAM Review 45:385, the
+// coordinate search of section 3 with step halving on failure) from the centroid plan's answer,
+// with the steps bounded to the domain, finds the best release on the fast tier; ties of share
+// go to the resting centroid deepest inside the area. Its answer and the centroid plan's release
+// are both run at the scene's fidelity and the one with the larger share there is written.
 #include "app/plan.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include <Eigen/Dense>
 
+#include "analysis/polygon.hpp"
 #include "common/error.hpp"
 #include "common/text_file.hpp"
 #include "common/timer.hpp"
@@ -42,6 +52,8 @@ struct Outcome {
   std::map<int, double> class_mass;    ///< mass of one stone of the class [kg]
   std::size_t stones = 0, landed = 0;
   double mass_landed = 0.0;
+  double mass = 0.0, mass_inside = 0.0;  ///< all stones; resting inside the design area
+  double share() const { return mass > 0.0 ? mass_inside / mass : 0.0; }
   double wall = 0.0;  ///< [s]
 };
 
@@ -91,8 +103,11 @@ Outcome simulate(const scene::Scene& sc) {
   std::map<int, double> class_landed;
   for (std::size_t i = 0; i < p.size(); ++i) {
     o.class_mass[p.cls[i]] = p.mass[i];
+    o.mass += p.mass[i];
     if (sim.tracks()[i].status != coupling::StoneStatus::landed) continue;
     const Vec2 x(p.x[i].x(), p.x[i].y());
+    if (sc.design.area.size() >= 3 && analysis::inside(sc.design.area, x.x(), x.y()))
+      o.mass_inside += p.mass[i];
     ++o.landed;
     o.mass_landed += p.mass[i];
     o.centroid += p.mass[i] * x;
@@ -140,6 +155,18 @@ Vec2 bounded(const scene::Scene& sc, const Vec2& p) {
   return {std::clamp(p.x(), d.x0 + m, d.x1 - m), std::clamp(p.y(), d.y0 + m, d.y1 - m)};
 }
 
+// Signed distance of c from the polygon's boundary: positive inside, negative outside [m].
+double depth_inside(const std::vector<std::array<double, 2>>& poly, const Vec2& c) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 a(poly[j][0], poly[j][1]), b(poly[i][0], poly[i][1]);
+    const Vec2 ab = b - a;
+    const double t = std::clamp((c - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    d = std::min(d, (a + t * ab - c).norm());
+  }
+  return analysis::inside(poly, c.x(), c.y()) ? d : -d;
+}
+
 scene::Json eval_json(const Evaluation& e) {
   scene::Json classes = scene::Json::array();
   for (const auto& [k, c] : e.out.class_centroid)
@@ -149,6 +176,7 @@ scene::Json eval_json(const Evaluation& e) {
           {"centroid", {e.out.centroid.x(), e.out.centroid.y()}},
           {"miss", e.miss.norm()},
           {"landed", e.out.landed},
+          {"mass_share_inside", e.out.share()},
           {"stones", e.out.stones},
           {"wall_s", e.out.wall}};
 }
@@ -170,8 +198,13 @@ int plan_command(const PlanOptions& o) {
         sc.base_dir);
   };
   std::vector<Evaluation> evals;
-  const auto evaluate = [&](const Vec2& p, bool fast) {
+  const auto evaluate = [&](const Vec2& p, bool fast, bool allow_empty = false) {
     Evaluation e{fast ? "fast" : "scene", p, simulate(scene_at(p, fast)), Vec2::Zero()};
+    if (e.out.landed == 0 && allow_empty) {  // the share search may try a release that loses all
+      e.miss = Vec2::Constant(std::numeric_limits<double>::infinity());
+      evals.push_back(e);
+      return e;
+    }
     if (e.out.landed == 0)
       throw NumericalError("plan", "release at " + fmt::format("({:.2f}, {:.2f})", p.x(), p.y()),
                            "no stone landed in the domain: no centroid to place");
@@ -197,9 +230,95 @@ int plan_command(const PlanOptions& o) {
     }
     return std::make_pair(p, e);
   };
+  const bool by_share = o.objective == "share";
+  if (by_share && sc.design.area.size() < 3)
+    throw InputError("--objective", o.objective, "\"share\" with a scene that has a design.area");
+  if (sc.campaign.enabled())
+    throw InputError("/campaign",
+                     "a campaign of " + std::to_string(sc.campaign.throws.size()) + " throws",
+                     "a scene of one throw: riprap plan moves one release (a campaign suggests "
+                     "its own next throw, run.campaign.suggested_next_throw)");
   const Vec2 p0 = release_point(sc);
   auto [p_fast, e_fast] = search(p0, evaluate(p0, true), true, o.max_fast);
-  auto [p_plan, e_plan] = search(p_fast, evaluate(p_fast, false), false, o.max_full);
+  scene::Json share_report = nullptr;
+  bool share_converged = false;
+  if (by_share) {
+    // Compass search on the fast tier from the centroid plan's release.
+    // Ties of share (a plateau where all the rock is inside) go to the release whose resting
+    // centroid lies deepest inside the area, away from the edges, where the scatter of the
+    // stones at the scene's fidelity loses least.
+    const auto depth = [&](const Evaluation& e) {
+      return e.out.landed == 0 ? -std::numeric_limits<double>::infinity()
+                               : depth_inside(sc.design.area, e.out.centroid);
+    };
+    const auto better = [&](const Evaluation& a, const Evaluation& b) {
+      const double da = a.out.share() - b.out.share();
+      if (std::abs(da) > 1e-12) return da > 0.0;
+      return depth(a) > depth(b);
+    };
+    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+    for (const auto& v : sc.design.area) {
+      xmin = std::min(xmin, v[0]), xmax = std::max(xmax, v[0]);
+      ymin = std::min(ymin, v[1]), ymax = std::max(ymax, v[1]);
+    }
+    double step = 0.25 * std::min(xmax - xmin, ymax - ymin);
+    const double step0 = step;
+    Vec2 p = p_fast;
+    Evaluation best = e_fast;
+    const Evaluation centroid_fast = e_fast;
+    int used = 0, moves = 0;
+    while (step >= o.tolerance && used < o.max_share) {
+      bool moved = false;
+      Evaluation round_best = best;
+      for (const Vec2& d : {Vec2(step, 0.0), Vec2(-step, 0.0), Vec2(0.0, step), Vec2(0.0, -step)}) {
+        if (used >= o.max_share) break;
+        const Vec2 q = bounded(sc, p + d);
+        if ((q - p).norm() < 1e-9) continue;
+        const Evaluation e = evaluate(q, true, true);
+        ++used;
+        if (better(e, round_best)) round_best = e, moved = true;
+      }
+      if (moved) {
+        best = round_best;
+        p = best.release;
+        ++moves;
+      } else {
+        step *= 0.5;
+      }
+    }
+    share_converged = step < o.tolerance;
+    // Confirm at the scene's fidelity: the share release against the centroid release.
+    const Evaluation at_share = evaluate(p, false, true);
+    const Evaluation at_centroid = evaluate(p_fast, false, true);
+    const bool take_share = !better(at_centroid, at_share);
+    p_fast = take_share ? p : p_fast;
+    e_fast = take_share ? at_share : at_centroid;
+    share_report = {
+        {"method",
+         "compass search (Kolda, Lewis & Torczon 2003) on the fast tier from the centroid "
+         "plan's release, steps bounded to the domain, halved on failure; both releases "
+         "confirmed at the scene's fidelity"},
+        {"initial_step", step0},
+        {"final_step", step},
+        {"fast_simulations", used},
+        {"moves", moves},
+        {"fast",
+         {{"at_centroid_release", centroid_fast.out.share()},
+          {"at_share_release", best.out.share()}}},
+        {"scene",
+         {{"at_centroid_release", at_centroid.out.share()},
+          {"at_share_release", at_share.out.share()}}},
+        {"centroid_release", {centroid_fast.release.x(), centroid_fast.release.y()}},
+        {"share_release", {p.x(), p.y()}},
+        {"chosen", take_share ? "share_release" : "centroid_release"}};
+    if (!o.quiet)
+      std::printf(
+          "plan: share inside %.3f at the centroid release, %.3f at the share release "
+          "(scene fidelity); %d fast simulations in the search\n",
+          at_centroid.out.share(), at_share.out.share(), used);
+  }
+  auto [p_plan, e_plan] = by_share ? std::make_pair(p_fast, e_fast)
+                                   : search(p_fast, evaluate(p_fast, false), false, o.max_full);
 
   // Offsets from the planned release point to where each class and the load came to rest, and
   // what the practice formula L = k V H / W^(1/6) (W in kg) gives along the current with the
@@ -241,14 +360,23 @@ int plan_command(const PlanOptions& o) {
   }
   scene::Json planned = moved_scene(base, sc, p_plan);
   planned["name"] = sc.name + "-planned";
-  planned["description"] = fmt::format(
-      "{} Release planned by riprap plan to put the resting mass centroid on "
-      "({:.2f}, {:.2f}) m: release at ({:.3f}, {:.3f}) m.",
-      sc.description, target.x(), target.y(), p_plan.x(), p_plan.y());
+  planned["description"] =
+      by_share ? fmt::format(
+                     "{} Release planned by riprap plan for the largest mass share resting "
+                     "inside the design area ({:.3f}): release at ({:.3f}, {:.3f}) m.",
+                     sc.description, e_plan.out.share(), p_plan.x(), p_plan.y())
+               : fmt::format(
+                     "{} Release planned by riprap plan to put the resting mass centroid "
+                     "on ({:.2f}, {:.2f}) m: release at ({:.3f}, {:.3f}) m.",
+                     sc.description, target.x(), target.y(), p_plan.x(), p_plan.y());
   scene::Json report = {
+      {"objective", o.objective},
       {"target", {target.x(), target.y()}},
       {"tolerance", o.tolerance},
-      {"converged", e_plan.miss.norm() <= o.tolerance},
+      {"mass_share_inside",
+       sc.design.area.size() >= 3 ? scene::Json(e_plan.out.share()) : scene::Json(nullptr)},
+      {"share_search", share_report},
+      {"converged", by_share ? share_converged : e_plan.miss.norm() <= o.tolerance},
       {"release", {p_plan.x(), p_plan.y()}},
       {"original_release", {p0.x(), p0.y()}},
       {"miss", e_plan.miss.norm()},
@@ -276,7 +404,7 @@ int plan_command(const PlanOptions& o) {
     std::printf("plan: offset along the current %.2f m; the practice formula gives %.2f-%.2f m\n",
                 offset.dot(along), mass_sum > 0 ? practice_lo / mass_sum : 0.0,
                 mass_sum > 0 ? practice_hi / mass_sum : 0.0);
-    if (e_plan.miss.norm() > o.tolerance)
+    if (!by_share && e_plan.miss.norm() > o.tolerance)
       std::printf(
           "plan: WARNING: not within the tolerance of %.3f m after %d corrections at the "
           "scene's fidelity (plan.json \"converged\": false)\n",

@@ -14,6 +14,10 @@ struct PlanOptions {
   double tolerance = 0.05;  ///< accepted miss of the resting mass centroid [m]
   int max_fast = 8;         ///< search iterations on the fast tier
   int max_full = 3;         ///< correction iterations at the scene's own fidelity
+  /// "centroid": the resting mass centroid on the target; "share": the largest mass share
+  /// resting inside the design area (a bounded compass search, plan.cpp).
+  std::string objective = "centroid";
+  int max_share = 40;  ///< fast-tier simulations of the share search
   bool quiet = false;
 };
 

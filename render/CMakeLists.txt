@@ -24,7 +24,7 @@ target_link_libraries(riprap_report PUBLIC riprap_render riprap_common nlohmann_
 # pays VTK rendering's start-up. vtk_module_autoinit is what makes the OpenGL2 and FreeType
 # overrides load: without it the images come out blank, silently (TOOLCHAIN.md).
 add_library(riprap_render STATIC offscreen.cpp chart_style.cpp plot_util.cpp figure_views.cpp
-            figure_charts.cpp figure_placement.cpp figures.cpp run_data.cpp flow_field.cpp)
+            figure_charts.cpp figure_placement.cpp figure_campaign.cpp figures.cpp run_data.cpp flow_field.cpp)
 target_include_directories(riprap_render PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(HDF5 REQUIRED COMPONENTS C)
 target_link_libraries(riprap_render PUBLIC riprap_common riprap_analysis PkgConfig::OSMESA ${RIPRAP_VTK_RENDER_MODULES}

@@ -191,7 +191,7 @@ void deposit_profile(const RunData& r, const std::filesystem::path& png, const F
     const auto k = static_cast<std::size_t>(b);
     xs.push_back(r.x0 + (b + 0.5) * dx);
     t_top.push_back(top[k]);
-    t_vol.push_back(vol[k] / (dx * 2.0 * o.strip_half_width * (1.0 - o.porosity)));
+    t_vol.push_back(vol[k] / (dx * 2.0 * o.strip_half_width * (1.0 - r.design_porosity)));
     ymax = std::max({ymax, t_top.back(), t_vol.back()});
   }
   ChartCanvas cc(o.width,
@@ -200,7 +200,7 @@ void deposit_profile(const RunData& r, const std::filesystem::path& png, const F
                  "x (downstream) [m]", "thickness [m]");
   add_line(cc.chart, xs, t_top, {0.15, 0.15, 0.15}, 2.5f, "top of deposit (highest stone)");
   add_line(cc.chart, xs, t_vol, {0.85, 0.4, 0.05}, 2.5f,
-           fmt::format("layer thickness from stone volume, porosity {:.2f}", o.porosity));
+           fmt::format("layer thickness from stone volume, porosity {:.2f}", r.design_porosity));
   if (r.design_thickness > 0.0) {
     add_line(cc.chart, {r.x0, r.x1}, {r.design_thickness, r.design_thickness}, {0.8, 0.1, 0.1},
              2.0f, fmt::format("design thickness {:.2f} m", r.design_thickness))

@@ -18,6 +18,7 @@
 #include <vtkPen.h>
 #include <vtkPlotBar.h>
 #include <vtkPlotHistogram2D.h>
+#include <vtkPlotPoints.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkVector.h>
@@ -73,7 +74,8 @@ analysis::Placement placement_of(const RunData& r) {
 }
 
 void thickness_map(const RunData& r, const analysis::Placement& p, const std::filesystem::path& png,
-                   const FigureOptions& o) {
+                   const FigureOptions& o, const std::string& title,
+                   const std::vector<MapMark>& marks) {
   const analysis::ThicknessMap& m = p.map;
   const double x0 = m.x0, x1 = m.x0 + m.nx * m.h;
   double y0 = m.y0, y1 = m.y0 + m.ny * m.h;
@@ -90,10 +92,12 @@ void thickness_map(const RunData& r, const analysis::Placement& p, const std::fi
   vtkNew<vtkChartXY> chart;
   canvas.context_view()->GetScene()->AddItem(chart);
   style_chart(chart,
-              p.coverage ? fmt::format("Layer thickness: {:.0f} % of the design area at or above "
-                                       "{:.2f} m",
-                                       100.0 * *p.coverage, r.design_thickness)
-                         : std::string("Layer thickness over the bed (no design thickness given)"),
+              !title.empty() ? title
+              : p.coverage
+                  ? fmt::format("Layer thickness: {:.0f} % of the design area at or above "
+                                "{:.2f} m",
+                                100.0 * *p.coverage, r.design_thickness)
+                  : std::string("Layer thickness over the bed (no design thickness given)"),
               "x (downstream) [m]", "y (across) [m]");
   set_true_scale(chart, width, height, x0, x1, y0, y1, kMapMargins);
   vtkNew<vtkImageData> img;
@@ -121,6 +125,9 @@ void thickness_map(const RunData& r, const analysis::Placement& p, const std::fi
   field->SetTransferFunction(ctf);
   chart->AddPlot(field);
   add_polygon(chart, r.design_area);
+  for (const MapMark& mk : marks)
+    add_points(chart, {mk.x}, {mk.y}, {0.1, 0.3, 0.8}, 14.0f, mk.label,
+               mk.marker > 0 ? mk.marker : vtkPlotPoints::CROSS);
   chart->SetShowLegend(true);
   vtkChartLegend* legend = chart->GetLegend();
   legend->SetInline(false);

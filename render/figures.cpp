@@ -107,7 +107,7 @@ std::vector<Figure> render_run_figures(const RunData& r, const std::filesystem::
              fmt::format("Landed stones in a strip of ±{:.1f} m about the release line, binned "
                          "along x: the highest stone top, and the stone volume spread as a layer "
                          "of porosity {:.2f} over the strip.",
-                         o.strip_half_width, o.porosity)};
+                         o.strip_half_width, r.design_porosity)};
   deposit_profile(r, folder / dep.file, o);
   out.push_back(dep);
   if (r.design_area.size() >= 3) {
@@ -125,6 +125,7 @@ std::vector<Figure> render_run_figures(const RunData& r, const std::filesystem::
     thickness_histogram(r, p, folder / th.file, o);
     out.push_back(th);
   }
+  campaign_figures(r, folder, o, out);
   return out;
 }
 

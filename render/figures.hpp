@@ -11,10 +11,11 @@
 //                   final_positions: where they came to rest (they roll on after landing)
 //   drift_time      mean horizontal drift vs time per class (study fig. 1)
 //   drift_histogram drift distribution per class
-//   deposit_profile deposit thickness along the centreline
+//   deposit_profile deposit thickness along the centreline (layer porosity: design.porosity)
 //   settling_vs_current  mean settling time per class vs current speed over runs (fig. 2)
 //   thickness_map   plan x-y: layer thickness from the resting stones, design area, colour bar
 //   thickness_histogram  share of the design area per thickness bin, design thickness
+//   campaign_figures     a campaign's thickness map after each throw and the next throw
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -31,7 +32,6 @@ struct FigureOptions {
   bool spread_ellipses = true;    ///< landing map: per-class centroid and 1-sigma ellipse
   bool final_positions = false;   ///< map: where landed stones came to rest, not first contact
   double strip_half_width = 1.0;  ///< deposit profile: |y - y_release| <= this [m]
-  double porosity = 0.4;          ///< deposit profile: layer porosity for the volume thickness
 };
 
 struct Figure {
@@ -59,10 +59,24 @@ void settling_vs_current(const std::vector<RunData>& runs, const std::filesystem
 /// Placement quality of the run's resting stones against its design (analysis/placement.hpp),
 /// from the summary (the same numbers as summary.json run.placement). Needs a design area.
 analysis::Placement placement_of(const RunData& r);
+/// A point drawn on the thickness map (a campaign's suggested release and its target).
+struct MapMark {
+  double x = 0.0, y = 0.0;  ///< [m]
+  std::string label;
+  int marker = 0;  ///< vtkPlotPoints marker style (0: cross)
+};
+/// title: empty for the default (coverage at the design thickness).
 void thickness_map(const RunData& r, const analysis::Placement& p, const std::filesystem::path& png,
-                   const FigureOptions& o = {});
+                   const FigureOptions& o = {}, const std::string& title = {},
+                   const std::vector<MapMark>& marks = {});
 void thickness_histogram(const RunData& r, const analysis::Placement& p,
                          const std::filesystem::path& png, const FigureOptions& o = {});
+
+/// Campaign runs (summary.json run.campaign): the thickness map after each throw, from the frame
+/// history at the throw's snapshot time (campaign_throw_NN.png), and the final map with the
+/// suggested next throw (campaign_next_throw.png). Appends what it drew to `out`.
+void campaign_figures(const RunData& r, const std::filesystem::path& folder, const FigureOptions& o,
+                      std::vector<Figure>& out);
 
 /// Frames shown as side views: a third and two thirds of the way to the last landing, and the
 /// last frame (fewer when the history is short). Empty without a history.

@@ -141,6 +141,70 @@ std::string placement_text(const Json& p) {
   return text + ".";
 }
 
+// A campaign of throws (summary.json run.campaign, analysis/campaign.hpp): how the layer grew,
+// where it is thin, where rock is wasted, and the next throw.
+std::string campaign_text(const Json& c) {
+  const Json& throws = c.at("throws");
+  std::string text = fmt::format(
+      "<b>Campaign:</b> {} throws ({}), one every {:.1f} s ({}); {:.1f} t placed of {:.1f} t "
+      "loaded.",
+      throws.size(), c.at("pattern").get<std::string>(), c.at("interval").get<double>(),
+      c.at("interval_rule").get<std::string>() == "given" ? "given" : "auto",
+      c.at("mass_placed").get<double>() / 1000.0, c.at("load_total").get<double>() / 1000.0);
+  std::string growth;
+  std::size_t unsettled = 0;
+  for (const Json& t : throws) {
+    if (!t.at("at_rest_before_next").get<bool>()) ++unsettled;
+    if (!t.contains("layer")) continue;
+    const Json& cov = t.at("layer").at("coverage");
+    growth +=
+        (growth.empty() ? "" : ", ") +
+        (cov.is_number()
+             ? fmt::format("{:.0f} %", 100.0 * cov.get<double>())
+             : fmt::format("{:.2f} m", t.at("layer").at("mean_thickness_inside").get<double>()));
+  }
+  if (!growth.empty())
+    text += " Layer after each throw (coverage, or mean thickness): " + growth + ".";
+  if (unsettled > 0)
+    text += fmt::format(
+        " <b>{} throw(s) opened before the deposit below had come to rest</b> (set a longer "
+        "campaign.interval).",
+        unsettled);
+  if (c.contains("final") && c.at("final").is_object()) {
+    const Json& f = c.at("final");
+    const Json& d = f.at("largest_deficit");
+    if (d.is_object())
+      text += fmt::format(
+          " Thinnest: the largest deficit is {:.1f} m² around ({:.1f}, {:.1f}) m, {:.2f} m³ of "
+          "layer missing.",
+          d.at("area").get<double>(), d.at("centre").at(0).get<double>(),
+          d.at("centre").at(1).get<double>(), d.at("bulk_volume").get<double>());
+    const Json& w = c.at("wasted");
+    text += fmt::format(" Wasted: {:.1f} t rests outside the design area",
+                        w.at("mass_outside").get<double>() / 1000.0);
+    if (w.at("centroid_outside").is_array())
+      text += fmt::format(" (centroid ({:.1f}, {:.1f}) m)",
+                          w.at("centroid_outside").at(0).get<double>(),
+                          w.at("centroid_outside").at(1).get<double>());
+    if (w.at("excess_bulk_volume_inside").is_number())
+      text += fmt::format(", and {:.2f} m³ of layer lies above the design thickness inside it",
+                          w.at("excess_bulk_volume_inside").get<double>());
+    text += ".";
+  }
+  const Json& n = c.at("suggested_next_throw");
+  if (n.is_object()) {
+    text += fmt::format(" <b>Next throw:</b> release at ({:.2f}, {:.2f}) m",
+                        n.at("release").at(0).get<double>(), n.at("release").at(1).get<double>());
+    if (n.at("load_mass").is_number())
+      text += fmt::format(
+          " with {:.1f} t{}", n.at("load_mass").get<double>() / 1000.0,
+          n.at("capped_at_hold").get<bool>() ? " (a full hold; the deficit is larger)" : "");
+    text += fmt::format(", to put its resting centroid on ({:.2f}, {:.2f}) m.",
+                        n.at("target").at(0).get<double>(), n.at("target").at(1).get<double>());
+  }
+  return text;
+}
+
 // The per-class verdict of the fidelity criterion (summary.json run.fidelity.classes).
 void fidelity_facts(const Json& f, Data& d) {
   d.set("recommended", f.value("recommended", std::string("–")));
@@ -219,7 +283,11 @@ void run_facts(const Json& s, Data& d) {
     d.set("has_design", true);
     d.set("placement_text", run.contains("placement") ? placement_text(run["placement"]) : "");
     d.set("has_placement", run.contains("placement"));
+    d.set("campaign_text", run.contains("campaign") ? campaign_text(run["campaign"]) : "");
+    d.set("has_campaign", run.contains("campaign"));
   } else {
+    d.set("campaign_text", run.contains("campaign") ? campaign_text(run["campaign"]) : "");
+    d.set("has_campaign", run.contains("campaign"));
     d.set("has_design", false);
     d.set("has_placement", false);
   }

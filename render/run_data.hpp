@@ -77,8 +77,8 @@ struct RunData {
   std::vector<double> profile_z, profile_u;        ///< steady current, bed to surface
   std::vector<std::array<double, 2>> design_area;  ///< polygon (x, y); empty when none
   double design_thickness = 0.0;                   ///< design layer [m]; 0 when none
-  double design_porosity = 0.4;                    ///< layer porosity of the placement map
-  double design_map_cell_size = 0.0;               ///< map cell [m]; 0: auto
+  double design_porosity = 0.4;  ///< scene design.porosity: the placement map and deposit profile
+  double design_map_cell_size = 0.0;  ///< map cell [m]; 0: auto
   std::optional<History> history;
   std::optional<FlowHistory> flow;  ///< two-way runs: the grid flow the side views draw
   std::string history_note;         ///< why there is no history, when there is none

@@ -327,7 +327,7 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
                 {"nodes", {g.nx, g.ny}}};
   }
   s["bed"]["friction"] = sc.bed.friction >= 0.0 ? sc.bed.friction : sc.material.friction;
-  if (!sc.design.area.empty() || sc.design.thickness > 0.0) {
+  if (sc.design.given) {  // porosity alone sets the report's deposit profile
     OrderedJson area = OrderedJson::array();
     for (const auto& v : sc.design.area) area.push_back({v[0], v[1]});
     s["design"] = {

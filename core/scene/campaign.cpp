@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -18,7 +19,9 @@ namespace riprap::scene {
 
 namespace {
 
-std::array<double, 2> plan_point(const ObjectReader& r, const std::string& key) {
+// A plan point [x, y], or none when the key is not given (the caller reports the missing keys
+// after reading the given ones, so that an error names the key at fault).
+std::optional<std::array<double, 2>> plan_point(const ObjectReader& r, const std::string& key) {
   schema_hint(
       r.ptr(key),
       {{"type", "array"},
@@ -27,12 +30,18 @@ std::array<double, 2> plan_point(const ObjectReader& r, const std::string& key) 
        {"minItems", 2},
        {"maxItems", 2},
        {"description", "a plan point [x, y] [m]"}});
-  if (!r.given(key)) r.missing(key);
+  if (!r.given(key)) return std::nullopt;
   const Json& p = r.at(key);
   if (!p.is_array() || p.size() != 2)
     throw InputError(r.ptr(key), render(p), "a plan point [x, y] of two numbers in metres");
-  return {read_number(p[0], r.ptr(key) + "/0", limits::coordinate()),
-          read_number(p[1], r.ptr(key) + "/1", limits::coordinate())};
+  return std::array<double, 2>{read_number(p[0], r.ptr(key) + "/0", limits::coordinate()),
+                               read_number(p[1], r.ptr(key) + "/1", limits::coordinate())};
+}
+
+std::array<double, 2> required(const ObjectReader& r, const std::string& key,
+                               const std::optional<std::array<double, 2>>& p) {
+  if (!p) r.missing(key);
+  return *p;
 }
 
 bool in_domain(const Scene& s, double x, double y) {
@@ -85,6 +94,21 @@ void read_campaign(const ObjectReader& top, Scene& s) {
     throw InputError(r.pointer(), "a campaign with an explicit release",
                      "a release preset (point, bag, grab, side_dump, barge): each throw is the "
                      "preset moved to the throw's position");
+  // The keys of every pattern first, so that an error names the key at fault.
+  c.scatter = r.number("scatter", 0.0, Range::closed(0.0, 100.0, "m"));
+  // "auto": twice the time throw 0 takes from its first release to its last stone on the bed
+  // (campaign_plan); or seconds.
+  schema_hint(
+      r.ptr("interval"),
+      {{"anyOf",
+        {{{"const", "auto"}}, {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 1e5}}}}});
+  if (r.given("interval") && !(r.at("interval").is_string() && r.at("interval") == "auto")) {
+    c.interval =
+        read_number(r.at("interval"), r.ptr("interval"), Range{0.0, 1e5, true, false, "s"});
+  }
+  if (r.given("load_mass") && s.release.preset != Preset::barge)
+    throw InputError(r.ptr("load_mass"), render(r.at("load_mass")),
+                     "only with a barge release (other presets repeat the release's load)");
   std::vector<CampaignThrow>& t = c.throws;
   const auto add = [&](double x, double y, const std::string& ptr) {
     CampaignThrow th;
@@ -95,8 +119,9 @@ void read_campaign(const ObjectReader& top, Scene& s) {
   };
   if (c.pattern == "transect") {
     // N release points evenly from "from" to "to", both ends included, worked in that order.
-    const auto a = plan_point(r, "from"), b = plan_point(r, "to");
     const int n = r.integer("throws", 10, 1, 1000);
+    const auto pa = plan_point(r, "from"), pb = plan_point(r, "to");
+    const auto a = required(r, "from", pa), b = required(r, "to", pb);
     check_point(s, r.ptr("from"), a[0], a[1]);
     check_point(s, r.ptr("to"), b[0], b[1]);
     for (int k = 0; k < n; ++k) {
@@ -106,27 +131,31 @@ void read_campaign(const ObjectReader& top, Scene& s) {
   } else if (c.pattern == "grid") {
     // nx x ny points, rows along the heading, worked lane by lane with the direction alternating
     // (the vessel turns at the end of each lane).
-    const auto o = plan_point(r, "origin");
-    const auto sp = plan_point(r, "spacing");
-    for (int i = 0; i < 2; ++i)
-      if (!(sp[std::size_t(i)] > 0.0 && sp[std::size_t(i)] <= 1000.0))
-        throw InputError(r.ptr("spacing") + "/" + std::to_string(i),
-                         fmt::format("{:g}", sp[std::size_t(i)]), "a spacing in (0, 1000] m");
+    const auto po = plan_point(r, "origin"), ps = plan_point(r, "spacing");
+    const double h =
+        r.number("heading_deg", 0.0, Range::closed(-360.0, 360.0, "deg")) * kPi / 180.0;
+    if (ps)
+      for (std::size_t i = 0; i < 2; ++i)
+        if (!((*ps)[i] > 0.0 && (*ps)[i] <= 1000.0))
+          throw InputError(r.ptr("spacing") + "/" + std::to_string(i),
+                           fmt::format("{:g}", (*ps)[i]), "a spacing in (0, 1000] m");
     schema_hint(r.ptr("counts"),
                 {{"type", "array"},
                  {"items", {{"type", "integer"}, {"minimum", 1}, {"maximum", 100}}},
                  {"minItems", 2},
                  {"maxItems", 2}});
+    int nx = 0, ny = 0;
+    if (r.given("counts")) {
+      const Json& cn = r.at("counts");
+      if (!cn.is_array() || cn.size() != 2 || !cn[0].is_number_integer() ||
+          !cn[1].is_number_integer() || cn[0].get<long>() < 1 || cn[1].get<long>() < 1 ||
+          cn[0].get<long>() > 100 || cn[1].get<long>() > 100)
+        throw InputError(r.ptr("counts"), render(cn),
+                         "[nx, ny]: throws along and across the heading, integers 1-100");
+      nx = cn[0].get<int>(), ny = cn[1].get<int>();
+    }
+    const auto o = required(r, "origin", po), sp = required(r, "spacing", ps);
     if (!r.given("counts")) r.missing("counts");
-    const Json& cn = r.at("counts");
-    if (!cn.is_array() || cn.size() != 2 || !cn[0].is_number_integer() ||
-        !cn[1].is_number_integer() || cn[0].get<long>() < 1 || cn[1].get<long>() < 1 ||
-        cn[0].get<long>() > 100 || cn[1].get<long>() > 100)
-      throw InputError(r.ptr("counts"), render(cn),
-                       "[nx, ny]: throws along and across the heading, integers 1-100");
-    const int nx = cn[0].get<int>(), ny = cn[1].get<int>();
-    const double h =
-        r.number("heading_deg", 0.0, Range::closed(-360.0, 360.0, "deg")) * kPi / 180.0;
     check_point(s, r.ptr("origin"), o[0], o[1]);
     for (int j = 0; j < ny; ++j)
       for (int i0 = 0; i0 < nx; ++i0) {
@@ -139,9 +168,10 @@ void read_campaign(const ObjectReader& top, Scene& s) {
       }
   } else if (c.pattern == "buoy") {
     // N throws aimed at random points within R of a buoy (uniform over the disk, seeded).
-    const auto b = plan_point(r, "buoy");
-    const double rad = r.number("radius", Range::closed(0.0, 1000.0, "m"));
     const int n = r.integer("throws", 10, 1, 1000);
+    const double rad = r.number("radius", 0.0, Range::closed(0.0, 1000.0, "m"));
+    const auto b = required(r, "buoy", plan_point(r, "buoy"));
+    if (!r.given("radius")) r.missing("radius");
     check_point(s, r.ptr("buoy"), b[0], b[1]);
     Rng rng(s.seed, "campaign.buoy");
     for (int k = 0; k < n; ++k) {
@@ -180,7 +210,6 @@ void read_campaign(const ObjectReader& top, Scene& s) {
   }
   // Positioning scatter: each throw lands its vessel off the planned point by a Gaussian error
   // per axis (DGPS and the skipper's hold on station; seeded).
-  c.scatter = r.number("scatter", 0.0, Range::closed(0.0, 100.0, "m"));
   if (c.scatter > 0.0) {
     Rng rng(s.seed, "campaign.scatter");
     for (std::size_t k = 0; k < t.size(); ++k) {
@@ -197,9 +226,6 @@ void read_campaign(const ObjectReader& top, Scene& s) {
                   {"items", {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 1e7}}}}}},
                {"description", "barge load per throw [kg]: one number, or one per throw"}});
   if (r.given("load_mass")) {
-    if (s.release.preset != Preset::barge)
-      throw InputError(r.ptr("load_mass"), render(r.at("load_mass")),
-                       "only with a barge release (other presets repeat the release's load)");
     const Json& lm = r.at("load_mass");
     const Range mass{0.0, 1e7, true, false, "kg"};
     if (lm.is_array()) {
@@ -222,16 +248,6 @@ void read_campaign(const ObjectReader& top, Scene& s) {
             fmt::format("{:g} kg ({:.4g} m^3 of bulk rock)", t[k].load_mass, v),
             fmt::format("a load that fits the hold ({:.4g} m^3)", hold));
     }
-  }
-  // "auto": twice the time throw 0 takes from its first release to its last stone on the bed
-  // (campaign_plan); or seconds.
-  schema_hint(
-      r.ptr("interval"),
-      {{"anyOf",
-        {{{"const", "auto"}}, {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 1e5}}}}});
-  if (r.given("interval") && !(r.at("interval").is_string() && r.at("interval") == "auto")) {
-    c.interval =
-        read_number(r.at("interval"), r.ptr("interval"), Range{0.0, 1e5, true, false, "s"});
   }
 }
 

@@ -132,6 +132,7 @@ struct DesignSpec {
   double thickness = 0.0;                   ///< design layer thickness [m]; 0: none given
   double porosity = 0.4;       ///< layer porosity of the placed rock (analysis/placement.hpp)
   double map_cell_size = 0.0;  ///< thickness map cell [m]; 0: auto (2 x median resting diameter)
+  bool given = false;          ///< the scene has a "design" section
 };
 
 /// One throw of a campaign: where the vessel opens (after the positioning scatter) and its load.

@@ -45,6 +45,13 @@ const Probe kProbes[] = {
     {"point", R"({"stones": {"sphericity": 0.8}})"},
     {"point",
      R"({"stones": {"shape": {"rock": {"sphericity": 0.8}}}, "fluid": {"cell_size": 0.5}})"},
+    // Campaigns (scene/campaign.cpp): each pattern once, loads as one number and per throw.
+    {"barge", R"({"campaign": {"pattern": "transect", "from": [0, 0], "to": [8, 0], "throws": 3,
+      "load_mass": [1500, 2000, 2500], "scatter": 0.2, "interval": 20}})"},
+    {"barge", R"({"campaign": {"pattern": "grid", "origin": [0, -2], "spacing": [3, 2],
+      "counts": [2, 2], "heading_deg": 0, "load_mass": 1500, "interval": "auto"}})"},
+    {"point", R"({"campaign": {"pattern": "buoy", "buoy": [2, 0], "radius": 1, "throws": 3}})"},
+    {"point", R"({"campaign": {"pattern": "list", "points": [[0, 0], [2, 0]]}})"},
 };
 
 struct Node {

@@ -313,6 +313,7 @@ void read_domain(const ObjectReader& top, Scene& s) {
 
 void read_design(const ObjectReader& top, Scene& s) {
   if (!top.given("design")) return;
+  s.design.given = true;
   const ObjectReader r(top.at("design"), top.ptr("design"),
                        {"area", "thickness", "porosity", "map_cell_size"});
   s.design.thickness = r.number("thickness", 0.0, Range{0.0, 100.0, true, true, "m"});

@@ -1,0 +1,202 @@
+// A campaign run as a user runs it (issue 14 item 3): ten barge throws along a transect build a
+// layer whose thickness maps are in the report; the placed mass is the sum of the loads (to one
+// stone per throw); the suggested next throw, appended to the campaign and run, raises the
+// coverage of the design area; bad campaigns exit 2 naming the key.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result sh(const std::string& args) {
+  const std::string cmd = std::string(RIPRAP_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = p ? pclose(p) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Json read_json(const fs::path& p, bool comments = false) {
+  std::ifstream in(p);
+  return Json::parse(in, nullptr, true, comments);
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("riprap_campaign_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const fs::path kScene = fs::path(RIPRAP_SOURCE_DIR) / "tests/data/campaign-transect.json";
+
+// The transect campaign, run once for the whole suite (about 10 s on one core).
+const Json& transect_summary() {
+  static const Json s = [] {
+    const fs::path d = scratch("transect");
+    const Result r = sh("run " + kScene.string() + " --out " + (d / "run").string() + " -q");
+    EXPECT_EQ(r.code, 0) << r.output;
+    Json j = read_json(d / "run" / "summary.json");
+    j["dir"] = (d / "run").string();
+    return j;
+  }();
+  return s;
+}
+
+TEST(Campaign, PlacedMassIsTheSumOfTheLoads) {
+  const Json& s = transect_summary();
+  const Json& c = s["run"]["campaign"];
+  ASSERT_EQ(c["throws"].size(), 10u);
+  double requested = 0.0, generated = 0.0, placed = 0.0, tolerance = 0.0;
+  for (const auto& t : c["throws"]) {
+    requested += t["load_requested"].get<double>();
+    const std::size_t first = t["stones"]["first"], count = t["stones"]["count"];
+    double heaviest = 0.0;
+    for (std::size_t i = first; i < first + count; ++i) {
+      const Json& st = s["stones"][i];
+      generated += st["mass"].get<double>();
+      if (st["status"] == "landed") placed += st["mass"].get<double>();
+      heaviest = std::max(heaviest, st["mass"].get<double>());
+    }
+    tolerance += heaviest;  // one stone per throw
+    EXPECT_TRUE(t["at_rest_before_next"].get<bool>()) << "throw " << t["throw"];
+  }
+  EXPECT_NEAR(requested, 40000.0, 1e-6);
+  EXPECT_NEAR(placed, requested, tolerance);
+  EXPECT_NEAR(c["mass_placed"].get<double>(), placed, 1e-6 * placed);
+  EXPECT_NEAR(c["load_total"].get<double>(), generated, 1e-6 * generated);
+  EXPECT_EQ(s["run"]["landed"], s["run"]["stones"]);
+}
+
+TEST(Campaign, LayerGrowsThrowByThrowAndTheReportShowsIt) {
+  const Json& s = transect_summary();
+  const Json& c = s["run"]["campaign"];
+  // Each throw opens after the one before; the mean layer inside the area grows with every
+  // throw that lands inside it, and the final layer is the last throw's.
+  double last_mean = -1.0, last_open = -1.0;
+  for (const auto& t : c["throws"]) {
+    EXPECT_GT(t["open_time"].get<double>(), last_open);
+    last_open = t["open_time"].get<double>();
+    const double mean = t["layer"]["mean_thickness_inside"].get<double>();
+    EXPECT_GT(mean, last_mean) << "throw " << t["throw"];
+    last_mean = mean;
+  }
+  EXPECT_EQ(c["final"]["coverage"], c["throws"][9]["layer"]["coverage"]);
+  // The layer's rock volume over the area is the map's: mean x area x (1 - n) = volume inside
+  // (the map keeps every stone's volume; placement.hpp).
+  const double inside = c["final"]["rock_volume_inside"].get<double>();
+  EXPECT_GT(inside, 0.0);
+  const fs::path dir = s["dir"].get<std::string>();
+  std::ifstream in(dir / "report.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("Campaign"), std::string::npos);
+  for (int k = 0; k < 10; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "campaign_throw_%02d.png", k);
+    EXPECT_TRUE(fs::exists(dir / "figures" / name)) << name;
+    EXPECT_NE(html.str().find(name), std::string::npos) << name;
+  }
+  EXPECT_TRUE(fs::exists(dir / "figures" / "campaign_next_throw.png"));
+}
+
+TEST(Campaign, SuggestedNextThrowRaisesCoverage) {
+  const Json& s = transect_summary();
+  const Json& c = s["run"]["campaign"];
+  const Json& next = c["suggested_next_throw"];
+  ASSERT_TRUE(next.is_object());
+  ASSERT_TRUE(next["release_inside_domain"].get<bool>());
+  const double before = c["final"]["coverage"].get<double>();
+  ASSERT_LT(before, 1.0);
+  // The same throws as a list (positions as thrown, loads as requested) plus the suggestion.
+  Json scene = read_json(kScene, true);
+  Json points = Json::array(), loads = Json::array();
+  for (const auto& t : c["throws"]) {
+    points.push_back(t["release"]);
+    loads.push_back(t["load_requested"]);
+  }
+  points.push_back(next["release"]);
+  loads.push_back(next["load_mass"]);
+  scene["campaign"] = {{"pattern", "list"}, {"points", points}, {"load_mass", loads}};
+  const fs::path d = scratch("next");
+  { std::ofstream(d / "next.json") << scene.dump(2); }
+  const Result r = sh("run " + (d / "next.json").string() + " --out " + (d / "run").string() +
+                      " --set output.report=false --set output.hdf5=false -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Json run2 = read_json(d / "run" / "summary.json");
+  const Json& c2 = run2["run"]["campaign"];
+  ASSERT_EQ(c2["throws"].size(), 11u);
+  // The first ten throws are the same run (seeded per throw) ...
+  EXPECT_DOUBLE_EQ(c2["throws"][9]["layer"]["coverage"].get<double>(), before);
+  // ... and the eleventh raises the coverage.
+  const double after = c2["final"]["coverage"].get<double>();
+  EXPECT_GT(after, before + 0.05) << "before " << before << ", after " << after;
+}
+
+TEST(Campaign, BadCampaignsExit2NamingTheKey) {
+  const std::string scene = kScene.string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"campaign.to=[50,0]", "/campaign/to"},  // a throw outside the domain
+      {"campaign.load_mass=0", "/campaign/load_mass"},
+      {"campaign.load_mass=[4000,4000,4000,4000,4000,4000,4000,4000,4000,0]",
+       "/campaign/load_mass/9"},
+      {R"(campaign={"pattern":"list","points":[[0,0],[38.5,0]]})", "/campaign/points/1"},
+      {R"(campaign={"pattern":"buoy","buoy":[5,0],"radius":40,"throws":5})", "/campaign/radius"},
+      {"campaign.scatter=30", "/campaign/scatter"},
+      {"campaign.radius=3", "/campaign/radius"},
+      {"campaign.load_mass=90000", "/campaign/load_mass"}};
+  for (const auto& [set, key] : cases) {
+    for (const char* cmd : {"check ", "run "}) {
+      const fs::path d = scratch("bad");
+      const bool run = std::string(cmd) == "run ";
+      const Result r = sh(std::string(cmd) + scene + " --set '" + set + "'" +
+                          (run ? " --out " + (d / "out").string() : std::string()));
+      EXPECT_EQ(r.code, 2) << cmd << set << ": " << r.output;
+      EXPECT_NE(r.output.find(key), std::string::npos) << cmd << set << ": " << r.output;
+      EXPECT_FALSE(fs::exists(d / "out" / "summary.json")) << set;
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 14: the deposit profile's layer porosity is the scene's design.porosity (it was a fixed
+// figure option of 0.4), also when the design section gives nothing else.
+TEST(DepositProfile, PorosityFollowsTheScene) {
+  const fs::path d = scratch("porosity");
+  const std::string scene = (fs::path(RIPRAP_SOURCE_DIR) / "samples/single-stone.json").string();
+  const Result r = sh("run " + scene + " --out " + (d / "run").string() +
+                      " --set 'design={\"porosity\":0.3}' --set output.vtk=false -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_DOUBLE_EQ(
+      read_json(d / "run" / "summary.json")["scene"]["design"]["porosity"].get<double>(), 0.3);
+  std::ifstream in(d / "run" / "report.html");
+  std::stringstream html;
+  html << in.rdbuf();
+  EXPECT_NE(html.str().find("of porosity 0.30 over the strip"), std::string::npos);
+}
+
+}  // namespace
