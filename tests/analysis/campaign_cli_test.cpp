@@ -95,9 +95,16 @@ TEST(Campaign, LayerGrowsThrowByThrowAndTheReportShowsIt) {
   // Each throw opens after the one before; the mean layer inside the area grows with every
   // throw that lands inside it, and the final layer is the last throw's.
   double last_mean = -1.0, last_open = -1.0;
-  for (const auto& t : c["throws"]) {
+  const Json& throws = c["throws"];
+  for (std::size_t k = 0; k < throws.size(); ++k) {
+    const Json& t = throws[k];
     EXPECT_GT(t["open_time"].get<double>(), last_open);
     last_open = t["open_time"].get<double>();
+    // The layer after a throw is the one the next throw lands on: taken before it opens.
+    EXPECT_GE(t["snapshot_time"].get<double>(), t["open_time"].get<double>());
+    if (k + 1 < throws.size()) {
+      EXPECT_LE(t["snapshot_time"].get<double>(), throws[k + 1]["open_time"].get<double>());
+    }
     const double mean = t["layer"]["mean_thickness_inside"].get<double>();
     EXPECT_GT(mean, last_mean) << "throw " << t["throw"];
     last_mean = mean;
