@@ -7,6 +7,7 @@
 #include "analysis/placement.hpp"
 #include "common/error.hpp"
 #include "common/stats.hpp"
+#include "io/campaign_summary.hpp"
 #include "scene/gradation_report.hpp"
 
 namespace riprap::io {
@@ -326,7 +327,7 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
                 {"nodes", {g.nx, g.ny}}};
   }
   s["bed"]["friction"] = sc.bed.friction >= 0.0 ? sc.bed.friction : sc.material.friction;
-  if (!sc.design.area.empty() || sc.design.thickness > 0.0) {
+  if (sc.design.given) {  // porosity alone sets the report's deposit profile
     OrderedJson area = OrderedJson::array();
     for (const auto& v : sc.design.area) area.push_back({v[0], v[1]});
     s["design"] = {
@@ -446,6 +447,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
     run["design"] = design_json(sc, sim);
     run["placement"] = placement_json(sc, sim);
   }
+  if (sc.campaign.enabled()) run["campaign"] = campaign_json(sc, sim);
 
   OrderedJson out;
   out["riprap"] = {{"version", RIPRAP_VERSION}, {"summary_schema", 1}};
