@@ -106,6 +106,22 @@ double di_felice(double re, double eps_in) {
   return cd * re / 24.0 * std::pow(eps, 2.0 - chi);
 }
 
+// Gidaspow (1994), drag_laws.hpp: Ergun below eps = 0.8, Wen & Yu above. Returns
+// beta / (3 pi mu d) with beta = beta_gs V_p / phi, Re = |u_r| d / nu (interstitial slip):
+//   Ergun:   150 phi^2 mu / (eps d^2) V_p / phi / (3 pi mu d) = 25 phi / (3 eps),
+//            1.75 phi rho |u_r| / d V_p / phi / (3 pi mu d) = 1.75 Re / 18;
+//   Wen-Yu:  3/4 C_D eps^-1.65 rho |u_r| / d V_p / (3 pi mu d) = C_D Re / 24 eps^-1.65.
+// eps clamped to [0.1, 1] (the Ergun term grows as 1/eps: a bound for a mapped alpha_f floor).
+double gidaspow(double re, double eps_in) {
+  const double eps = std::clamp(eps_in, 0.1, 1.0);
+  const double phi = 1.0 - eps;
+  if (eps < 0.8) return 25.0 * phi / (3.0 * eps) + 1.75 * re / 18.0;
+  const double re_e = eps * re;
+  const double cd_re24 =
+      re_e < 1000.0 ? (1.0 + 0.15 * std::pow(re_e, 0.687)) / eps : 0.44 * re / 24.0;
+  return cd_re24 * std::pow(eps, -1.65);
+}
+
 struct Named {
   std::string_view name, reference;
 };
@@ -136,6 +152,11 @@ Named info(const BrownLawler&) {
 Named info(const Cheng&) {
   return {"cheng", "Cheng (2009), spheres to Re 2e5"};
 }
+Named info(const Gidaspow&) {
+  return {"gidaspow",
+          "Gidaspow (1994): Ergun (1952) below fluid fraction 0.8, Wen & Yu (1966) above; "
+          "isolated C_D -> 0.44"};
+}
 Named info(const Stokes&) {
   return {"stokes", "Stokes (1851) creeping flow, Re < 0.1 only"};
 }
@@ -151,6 +172,8 @@ double beta_factor(const DragLaw& law, double re, double eps) {
           return benyahia_hkl(re, eps);
         } else if constexpr (std::is_same_v<T, DiFelice>) {
           return di_felice(re, eps);
+        } else if constexpr (std::is_same_v<T, Gidaspow>) {
+          return gidaspow(std::max(re, 0.0), eps);
         } else {
           return cd_re24(m, std::max(re, kReMin));
         }
@@ -163,14 +186,15 @@ double beta_factor(const DragLaw& law, double re, double eps) {
 double drag_fluid_fraction_floor(const DragLaw& law) {
   if (std::holds_alternative<KochHillCfdem>(law)) return 0.4;
   if (std::holds_alternative<DiFelice>(law)) return 0.3;
+  if (std::holds_alternative<Gidaspow>(law)) return 0.1;
   return 0.0;
 }
 
 double drag_beta(const DragLaw& law, const DragInput& in) {
   if (in.clamps != nullptr) {
-    const bool uses_eps = std::holds_alternative<KochHillCfdem>(law) ||
-                          std::holds_alternative<DiFelice>(law) ||
-                          std::holds_alternative<BenyahiaHkl>(law);
+    const bool uses_eps =
+        std::holds_alternative<KochHillCfdem>(law) || std::holds_alternative<DiFelice>(law) ||
+        std::holds_alternative<BenyahiaHkl>(law) || std::holds_alternative<Gidaspow>(law);
     if (uses_eps && in.eps < drag_fluid_fraction_floor(law)) ++in.clamps->below;
     if (uses_eps && in.eps > 1.0) ++in.clamps->above;
   }
@@ -199,7 +223,7 @@ bool drag_uses_sphericity(const DragLaw& law) {
 const std::vector<DragLaw>& law_table() {
   static const std::vector<DragLaw> table = {
       SchillerNaumann{}, KochHillCfdem{}, BenyahiaHkl{}, DiFelice{}, HaiderLevenspiel{},
-      Ganser{},          BrownLawler{},   Cheng{},       Stokes{}};
+      Ganser{},          BrownLawler{},   Cheng{},       Gidaspow{}, Stokes{}};
   return table;
 }
 

@@ -47,15 +47,25 @@ struct BrownLawler {};
 /// + 0.47 (1 - exp(-0.04 Re^0.38)), spheres, Re < 2e5.
 struct Cheng {};
 
+/// Gidaspow (1994, Multiphase Flow and Fluidization, Academic Press, ch. 5, eqs. 5.64-5.65 as
+/// used in MFIX DRAG_TYPE = 'GIDASPOW'): the dense-bed branch is Ergun (1952, Chem. Eng. Prog.
+/// 48:89), beta_gs = 150 phi^2 mu / (eps d^2) + 1.75 phi rho |u_r| / d for eps < 0.8; above it
+/// Wen & Yu (1966, Chem. Eng. Prog. Symp. Ser. 62:100), beta_gs = 3/4 C_D eps phi rho |u_r| / d
+/// eps^-2.65 with C_D = 24 / (eps Re) (1 + 0.15 (eps Re)^0.687) (0.44 above eps Re = 1000).
+/// phi = 1 - eps, u_r the interstitial slip; per stone beta = beta_gs V_p / phi. With the
+/// model-A fluid (-eps grad p) a fixed bed then has exactly Ergun's pressure drop. Isolated
+/// limit: Schiller-Naumann. The two branches do not meet at eps = 0.8 (a known step of the law).
+struct Gidaspow {};
 /// Stokes (1851) creeping flow: C_D = 24/Re. Exact for Re -> 0, within 10 % up to Re ~ 0.5;
 /// for fine sediment and for analytic tests, not for stones.
 struct Stokes {};
 
 using DragLaw = std::variant<SchillerNaumann, KochHillCfdem, BenyahiaHkl, DiFelice,
-                             HaiderLevenspiel, Ganser, BrownLawler, Cheng, Stokes>;
+                             HaiderLevenspiel, Ganser, BrownLawler, Cheng, Gidaspow, Stokes>;
 
 /// Counts of drag evaluations whose fluid fraction lay outside the law's range and was clamped
-/// (Koch-Hill CFDEM to [0.4, 1], Di Felice to [0.3, 1], Benyahia-HKL to phi in [1e-10, 1]; the
+/// (Koch-Hill CFDEM to [0.4, 1], Di Felice to [0.3, 1], Benyahia-HKL to phi in [1e-10, 1],
+/// Gidaspow to [0.1, 1]; the
 /// single-sphere laws ignore eps). Thread-safe; the caller owns it (the run loop, the two-way
 /// coupling) and reports it.
 struct DragClamps {

@@ -84,6 +84,17 @@ TwoWayCoupler::TwoWayCoupler(const TwoWaySetup& setup, const OneWayModel& model)
           ++totals_.bed_solid_cells;
         }
       }
+  // wall layer below the first cell centres (two_way.hpp): a wall-function bed over a flat bed
+  // at the grid's bottom face
+  const fluid::FaceBc& bed = fs.boundary.face[4];
+  bool flat = totals_.bed_solid_cells == 0;
+  for (int k = 0; k <= 8 && flat; ++k)
+    for (int j = 0; j <= 8 && flat; ++j) {
+      const double x = g.origin.x() + g.n[0] * g.h[0] * k / 8.0;
+      const double y = g.origin.y() + g.n[1] * g.h[1] * j / 8.0;
+      flat = std::abs(model.bed.height(x, y) - g.origin.z()) < 1e-9 * (1.0 + g.h[2]);
+    }
+  if (bed.type == fluid::BcType::wall_function && flat) wall_z0_ = bed.roughness / 30.0;
   flow_.update(*solver_, 0.0);
   t_ = 0.0;
 }
@@ -177,6 +188,8 @@ void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& su
     const std::size_t k = static_cast<std::size_t>(row_[i]);
     FlowSample f = flow_.sample(map_, k);
     f.velocity -= correction_[i];  // the undisturbed-velocity correction of step 1 (if on)
+    wall_layer(p.x[i], f);
+    f = seen_flow(r, i, f, dt);
     StoneLoad l = fluid_load(load_params_, 2.0 * p.radius[i], p.mass[i], f, p.v[i]);
     l.load.drag_coeff = beta_[i];
     load_[i] = l;
@@ -220,8 +233,13 @@ void TwoWayCoupler::map_solids(CoupledRun& r) {
   u_int_.assign(n, Vec3::Zero());
   correction_.assign(n, Vec3::Zero());
   force_.assign(n, Vec3::Zero());
+  seen_.resize(n);
+  tau_.resize(n, -1.0);
+  asleep_.assign(n, 0);
+  const dem::DemState& st = *r.st;
   for (std::size_t i = 0; i < n; ++i) {
     if (p.active[i] == 0) continue;
+    asleep_[i] = i < st.sleeping.size() && st.sleeping[i] != 0;
     const double d = 2.0 * p.radius[i];
     row_[i] = static_cast<std::int32_t>(map_.add(g, setup_.map, p.x[i], d, sphere_volume(d)));
   }
@@ -238,9 +256,14 @@ void TwoWayCoupler::map_solids(CoupledRun& r) {
     if (row_[i] < 0) continue;
     const std::size_t k = static_cast<std::size_t>(row_[i]);
     const double d = 2.0 * p.radius[i];
-    FlowSample f = flow_.sample(map_, k);
+    // a sleeper's drag coefficient from the flow it has been seeing (filtered)
+    FlowSample f = seen_[i];
+    if (!asleep_[i]) {
+      f = flow_.sample(map_, k);
+      wall_layer(p.x[i], f);
+    }
     StoneLoad l = fluid_load(load_params_, d, p.mass[i], f, p.v[i]);
-    if (setup_.correction == SlipCorrection::oseen) {
+    if (!asleep_[i] && setup_.correction == SlipCorrection::oseen) {
       // the stone's own disturbance, taken out along the slip (two_way.hpp, SlipCorrection)
       const Vec3 ur = p.v[i] - f.velocity;
       const double sr = ur.norm();
@@ -260,6 +283,38 @@ void TwoWayCoupler::map_solids(CoupledRun& r) {
     for (std::uint32_t e = map_.offset[k]; e < map_.offset[k + 1]; ++e)
       k_stone_[map_.entry[e].cell] += map_.entry[e].w * beta_[i] * rv;
   }
+}
+
+void TwoWayCoupler::wall_layer(const Vec3& x, FlowSample& f) const {
+  if (!(wall_z0_ > 0.0)) return;
+  const fluid::Grid& g = solver_->grid();
+  const double zp = 0.5 * g.h[2], z = x.z() - g.origin.z();
+  if (!(z < zp)) return;
+  const double s = std::max(0.0, std::log(z / wall_z0_)) / std::log(zp / wall_z0_);
+  f.velocity.x() *= s;
+  f.velocity.y() *= s;
+}
+
+FlowSample TwoWayCoupler::seen_flow(const CoupledRun& r, std::size_t i, const FlowSample& f,
+                                    double dt) {
+  if (!asleep_[i]) return seen_[i] = f;
+  if (tau_[i] < 0.0) {  // tau_p = (m + m_a) w_s / (2 W'), two_way.hpp
+    const dem::Particles& p = *r.p;
+    const double d = 2.0 * p.radius[i], vol = sphere_volume(d), rho = load_params_.density;
+    const double w_s = terminal_speed(*r.model, {d, p.mass[i]});
+    const double weight = (p.mass[i] - rho * vol) * load_params_.gravity.norm();
+    tau_[i] = weight > 0.0 && w_s > 0.0
+                  ? (p.mass[i] + load_params_.added_mass * rho * vol) * w_s / (2.0 * weight)
+                  : 0.0;
+  }
+  const double a = tau_[i] > 0.0 ? -std::expm1(-dt / tau_[i]) : 1.0;
+  FlowSample& s = seen_[i];
+  s.velocity += a * (f.velocity - s.velocity);
+  s.acceleration += a * (f.acceleration - s.acceleration);
+  s.pressure_gradient += a * (f.pressure_gradient - s.pressure_gradient);
+  s.fluid_fraction += a * (f.fluid_fraction - s.fluid_fraction);
+  s.water = f.water;
+  return s;
 }
 
 void TwoWayCoupler::set_fluid_sources(double dt) {

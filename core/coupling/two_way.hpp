@@ -24,7 +24,21 @@
 //      explicit body force of the next fluid step. What the stones receive is what the fluid
 //      loses, to round-off, per step (audit below).
 //   6. Events (landing, deposit landing, exit, rest) by the caller.
-// Sleeping stones stay in the map as fixed solids (U_s = 0, their drag in K). Cells below a
+// Sleeping stones stay in the map as fixed solids (U_s = 0, their drag in K). The flow a sleeper
+// sees is low-pass filtered (first order, time constant tau_p = (m + m_a) w_s / (2 W'), the
+// linearised drag response time of the stone at its terminal speed w_s, W' its submerged weight):
+// a resting stone responds to its load with that time constant, so a load change shorter than
+// tau_p cannot move it, and the step-to-step noise of the grid flow (Du/Dt and grad p above
+// all) would otherwise wake it every step (the DEM's load-change rule, dem/advance.hpp 6b).
+// Drag, the exchange and the wake test all use the filtered flow, so the audit stays exact; the
+// filter restarts from the instantaneous flow when the stone wakes.
+// Wall layer: over a flat rough-wall bed (wall function, fluid/boundary.hpp) the first cell
+// centres lie at z_P = h/2, and the wall function assumes the log law of a rough wall below
+// them (Nikuradse 1933, z0 = k_s / 30); a stone whose centre lies below z_P sees that log law
+// continued down, its sampled horizontal velocity times ln(z / z0) / ln(z_P / z0) (0 below z0):
+// the near-bed law of the one-way current (one_way.hpp near_bed_velocity), which the grid
+// cannot resolve inside its first cell. Like the slip correction it changes what the stone
+// sees, not the exchange bookkeeping, so the audit stays exact. Cells below a
 // sloped or heightmap bed are solid: Brinkman penalisation K_bed (u -> 0 there within 1 / K_bed).
 // Audit: for each step n, S_n (the stones' exchange impulse) + I_n (the fluid's implicit
 // exchange in step n, from the solver's face fields) + E_{n+1} (its explicit exchange in step
@@ -116,6 +130,10 @@ class TwoWayCoupler {
  private:
   void coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& sum);
   void map_solids(CoupledRun& r);
+  /// The flow stone i sees this step: the sample itself while awake, filtered while asleep.
+  FlowSample seen_flow(const CoupledRun& r, std::size_t i, const FlowSample& f, double dt);
+  /// The wall layer below the first cell centres (two_way.hpp) applied to a sample at x.
+  void wall_layer(const Vec3& x, FlowSample& f) const;
   void set_fluid_sources(double dt);
   void exchange_bookkeeping(CoupledRun& r, double dt);
   /// -(implicit, explicit) exchange the fluid took in its last step, from its face fields [N s].
@@ -133,12 +151,16 @@ class TwoWayCoupler {
   std::vector<Vec3> correction_;         ///< undisturbed-velocity correction taken off u [m/s]
   std::vector<Vec3> force_;              ///< last fluid force on each stone [N]
   std::vector<double> k_stone_, k_bed_;  ///< K_sl / rho per cell [1/s]
-  std::vector<Vec3> rest_;  ///< explicit exchange impulse waiting for the next step [N s]
+  std::vector<Vec3> rest_;            ///< explicit exchange impulse waiting for the next step [N s]
+  std::vector<FlowSample> seen_;      ///< flow a sleeper sees (filtered; two_way.hpp) per stone
+  std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not yet set
+  std::vector<std::uint8_t> asleep_;  ///< stone asleep at the start of this step
   std::vector<fluid::FlowSnapshot> flow_frames_;
   TwoWayTotals totals_;
   Vec3 audit_s_ = Vec3::Zero(), audit_f_ = Vec3::Zero();
   Vec3 pending_s_ = Vec3::Zero(), pending_i_ = Vec3::Zero(), step_implicit_ = Vec3::Zero();
   double pending_scale_ = 0.0;
+  double wall_z0_ = 0.0;  ///< roughness length of a flat wall-function bed; 0: no wall layer
   bool pending_ = false;
   double t_ = 0.0;
 };

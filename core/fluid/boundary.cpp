@@ -37,9 +37,10 @@ Boundaries::Boundaries(const Grid& grid, const BoundarySpec& spec, const Current
   for (int f = 0; f < 6; ++f) {
     const BcType t = spec.face[f].type;
     const std::string ptr = std::string("/fluid/boundary/") + kFaceName[f];
-    if (t == BcType::inlet && f != 0)
-      throw InputError(ptr, "inlet", "an inlet on x_min only (the current flows along +x)");
-    if (t == BcType::outlet && f != 1) throw InputError(ptr, "outlet", "an outlet on x_max only");
+    if (t == BcType::inlet && f >= 4)
+      throw InputError(ptr, "inlet", "an inlet on a side face (x_min, x_max, y_min, y_max)");
+    if (t == BcType::outlet && f >= 4)
+      throw InputError(ptr, "outlet", "an outlet on a side face (x_min, x_max, y_min, y_max)");
     if (t == BcType::wall_function) {
       const double zp = 0.5 * grid.h[f / 2];
       const double ks = spec.face[f].roughness;

@@ -27,13 +27,18 @@ struct GhostRule {
 class Boundaries {
  public:
   Boundaries() = default;
-  /// Throws InputError for an inlet or outlet on a face other than x_min / x_max, or a wall
+  /// Throws InputError for an inlet or outlet on the bed or surface face, or a wall
   /// function whose first node lies inside the roughness (ln(30 z_P / k_s) < 1).
   Boundaries(const Grid& grid, const BoundarySpec& spec, const Current& current);
 
   /// Face f = 2 d + side (side 0 = min, 1 = max).
   const FaceBc& face(int f) const { return spec_.face[f]; }
-  bool has_outlet() const { return spec_.face[1].type == BcType::outlet; }
+  bool has_outlet() const {
+    for (const FaceBc& f : spec_.face)
+      if (f.type == BcType::outlet) return true;
+    return false;
+  }
+  bool is_outlet(int f) const { return spec_.face[f].type == BcType::outlet; }
   /// Inlet velocity at point x (box coordinates) and time t.
   Vec3 inlet_velocity(const Vec3& x, double t) const;
   /// Rule of tangential component c at face f at boundary point x and time t.

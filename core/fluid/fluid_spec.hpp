@@ -26,8 +26,8 @@ enum class Convection { upwind, linear_upwind, central };
 enum class EddyViscosity { none, smagorinsky, mixing_length };
 
 /// Boundary types of the six box faces.
-///  inlet:     velocity from the Current profile (x_min face only); p zero gradient
-///  outlet:    U zero gradient, p fixed (x_max face only); tangential inflow is set to zero
+///  inlet:     velocity from the Current profile (side faces: x, y); p zero gradient
+///  outlet:    U zero gradient, p fixed (side faces); tangential inflow is set to zero
 ///             (inletOutlet) so that backflow cannot feed itself
 ///  slip:      zero normal velocity, zero shear (free-slip wall, rigid lid)
 ///  no_slip:   velocity = wall_velocity (moving lid of a cavity); default 0

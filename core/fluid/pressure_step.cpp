@@ -59,7 +59,6 @@ void FluidSolver::compute_hbya(bool restore_gradient) {
     const double* eps = f_.eps_f[c].data();
     const double* p = f_.p.data();
     const std::ptrdiff_t sc = L.stride(c), pcs = cells.stride(c);
-    const bool outlet = c == 0 && bc_.has_outlet();
     const std::ptrdiff_t sx = L.sx(), sxy = L.sxy();
     const double ih = 1.0 / grid_.h[c];
     const int nc = grid_.n[c];
@@ -97,13 +96,20 @@ void FluidSolver::compute_hbya(bool restore_gradient) {
             hb[q] = u[q], ra[q] = 0.0;
           }
     }
-    if (!outlet) continue;
-    for (int k = 0; k < L.n[2]; ++k)
-      for (int j = 0; j < L.n[1]; ++j) {
-        const std::ptrdiff_t q = L.id(grid_.n[0], j, k);
-        hb[q] = std::max(hb[q - sc], 0.0);
-        ra[q] = ra[q - sc];
-      }
+    // outlet faces normal to c: the zero-gradient values of the face inside, outflow only
+    for (int side = 0; side < 2; ++side) {
+      if (c > 1 || !bc_.is_outlet(2 * c + side)) continue;
+      std::array<int, 3> lo{0, 0, 0}, hi{L.n[0] - 1, L.n[1] - 1, L.n[2] - 1};
+      lo[c] = hi[c] = side ? grid_.n[c] : 0;
+      const std::ptrdiff_t in = side ? -sc : sc;
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int i = lo[0]; i <= hi[0]; ++i) {
+            const std::ptrdiff_t q = L.id(i, j, k);
+            hb[q] = side ? std::max(hb[q + in], 0.0) : std::min(hb[q + in], 0.0);
+            ra[q] = ra[q + in];
+          }
+    }
   }
 }
 
@@ -115,13 +121,15 @@ void FluidSolver::compute_hbya(bool restore_gradient) {
 void FluidSolver::assemble_pressure(double dt, bool coefficients) {
   const Box cells = grid_.cells();
   const bool model_a = spec_.model == CouplingModel::A;
-  const bool outlet = bc_.has_outlet();
-  const double pb = bc_.face(1).pressure;
+  const std::array<bool, 4> out{bc_.is_outlet(0), bc_.is_outlet(1), bc_.is_outlet(2),
+                                bc_.is_outlet(3)};
+  const std::array<double, 4> pb{bc_.face(0).pressure, bc_.face(1).pressure, bc_.face(2).pressure,
+                                 bc_.face(3).pressure};
   const std::array<Box, 3> L{grid_.lattice(0), grid_.lattice(1), grid_.lattice(2)};
   const std::array<double, 3> ih{1.0 / grid_.h[0], 1.0 / grid_.h[1], 1.0 / grid_.h[2]};
   const std::ptrdiff_t s1 = L[1].stride(1), s2 = L[2].stride(2);
   const bool ddt = spec_.ddt_fluid_fraction;
-  const int nx = grid_.n[0];
+  const int nx = grid_.n[0], ny = grid_.n[1];
   Stencil7& a = peqn_;
   for_rows(grid_.n[2], grid_.n[1], grid_.cell_count(), [&](int k, int j) {
     const std::ptrdiff_t p0 = cells.id(0, j, k);
@@ -141,15 +149,18 @@ void FluidSolver::assemble_pressure(double dt, bool coefficients) {
                          (e2[i + s2] * h2[i + s2] - e2[i] * h2[i]) * ih[2];
       b[i] = -div - (ddt ? (al[i] - alo[i]) / dt : 0.0);
     }
-    if (outlet) {  // the outlet link k_f p_b
-      const int i = nx - 1;
-      const double e = e0[i + 1];
-      b[i] += 2.0 * e * (model_a ? e : 1.0) * r0[i + 1] * ih[0] * ih[0] * pb;
-    }
-    if (!coefficients) return;
     const auto kf = [&](const double* e, const double* r, std::ptrdiff_t q, double ihd) {
       return e[q] * (model_a ? e[q] : 1.0) * r[q] * ihd * ihd;
     };
+    // the outlet links 2 k_f p_b (p_b at h/2 outside the last cell centre)
+    if (out[0]) b[0] += 2.0 * kf(e0, r0, 0, ih[0]) * pb[0];
+    if (out[1]) b[nx - 1] += 2.0 * kf(e0, r0, nx, ih[0]) * pb[1];
+    const bool south = out[2] && j == 0, north = out[3] && j == ny - 1;
+    for (int i = 0; i < nx && (south || north); ++i) {
+      if (south) b[i] += 2.0 * kf(e1, r1, i, ih[1]) * pb[2];
+      if (north) b[i] += 2.0 * kf(e1, r1, i + s1, ih[1]) * pb[3];
+    }
+    if (!coefficients) return;
     double *ap = a.ap.data() + p0, *aw = a.aw.data() + p0, *ae = a.ae.data() + p0;
     double *as = a.as.data() + p0, *an = a.an.data() + p0, *ab = a.ab.data() + p0;
     double* at = a.at.data() + p0;
@@ -158,7 +169,12 @@ void FluidSolver::assemble_pressure(double dt, bool coefficients) {
       as[i] = kf(e1, r1, i, ih[1]), an[i] = kf(e1, r1, i + s1, ih[1]);
       ab[i] = kf(e2, r2, i, ih[2]), at[i] = kf(e2, r2, i + s2, ih[2]);
     }
-    if (outlet) ae[nx - 1] *= 2.0;
+    if (out[0]) aw[0] *= 2.0;
+    if (out[1]) ae[nx - 1] *= 2.0;
+    for (int i = 0; i < nx && (south || north); ++i) {
+      if (south) as[i] *= 2.0;
+      if (north) an[i] *= 2.0;
+    }
     for (int i = 0; i < nx; ++i) {
       const double sum = aw[i] + ae[i] + as[i] + an[i] + ab[i] + at[i];
       ap[i] = sum > 0.0 ? sum : 1.0;
@@ -176,8 +192,9 @@ void FluidSolver::correct_velocity() {
     const Box L = grid_.lattice(c);
     const std::ptrdiff_t sc = cells.stride(c);
     const double ih = 1.0 / grid_.h[c];
-    const bool outlet = c == 0 && bc_.has_outlet();
-    const double pb = bc_.face(1).pressure;
+    const bool out_lo = c < 2 && bc_.is_outlet(2 * c), out_hi = c < 2 && bc_.is_outlet(2 * c + 1);
+    const double pb_lo = bc_.face(2 * c).pressure, pb_hi = bc_.face(2 * c + 1).pressure;
+    const int nc = grid_.n[c];
     double* u = f_.u[c].data();
     const double *hb = f_.hbya[c].data(), *ra = f_.rau[c].data(), *eps = f_.eps_f[c].data();
     const double* p = f_.p.data();
@@ -188,10 +205,19 @@ void FluidSolver::correct_velocity() {
         const double cf = model_a ? eps[q] : 1.0;
         u[q] = hb[q] - ra[q] * cf * (p[pc] - p[pc - sc]) * ih;
       }
-      if (outlet) {
-        const std::ptrdiff_t q = q0 + grid_.n[0], pc = p0 + grid_.n[0];
+      // outlet faces: the link to p_b at h/2 (u = HbyA - rAU c (p_b - p_P) 2/h, high side)
+      const auto outlet_face = [&](std::ptrdiff_t q, std::ptrdiff_t pc_in, double pb, double sgn) {
         const double cf = model_a ? eps[q] : 1.0;
-        u[q] = hb[q] - ra[q] * cf * (pb - p[pc - sc]) * (2.0 * ih);
+        u[q] = hb[q] - ra[q] * cf * sgn * (pb - p[pc_in]) * (2.0 * ih);
+      };
+      if (c == 0) {
+        if (out_lo) outlet_face(q0, p0, pb_lo, -1.0);
+        if (out_hi) outlet_face(q0 + nc, p0 + nc - 1, pb_hi, 1.0);
+      } else if (c == 1 && (out_lo || out_hi)) {
+        for (int i = 0; i < L.n[0]; ++i) {
+          if (out_lo && j == 0) outlet_face(q0 + i, p0 + i, pb_lo, -1.0);
+          if (out_hi && j == nc) outlet_face(q0 + i, p0 + i - sc, pb_hi, 1.0);
+        }
       }
     });
   }

@@ -110,8 +110,22 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
   fs.kinematic_viscosity = s.water.viscosity;
   fs.model = s.fluid.model;
   fs.current = s.current;
-  // inflow through x_min from the scene's current, outflow at x_max, slip sides and surface,
-  // the bed a rough wall (log law over the current's k_s)
+  // The side faces follow the current's direction: inflow (the current's profile) through the
+  // upstream faces, outflow (fixed pressure) through the downstream ones, slip where the current
+  // runs along the face; slip surface, the bed a rough wall (log law over the current's k_s).
+  // Still water keeps the x_min inlet (at zero speed) and the x_max outlet.
+  const double dir = s.current.direction_deg * kPi / 180.0;
+  const double dxy[2] = {std::cos(dir), std::sin(dir)};
+  for (int a = 0; a < 2; ++a) {
+    const double c = std::abs(dxy[a]) < 1e-9 ? 0.0 : dxy[a];
+    using fluid::BcType;
+    fs.boundary.face[2 * a] = fluid::FaceBc{c > 0.0   ? BcType::inlet
+                                            : c < 0.0 ? BcType::outlet
+                                                      : BcType::slip};
+    fs.boundary.face[2 * a + 1] = fluid::FaceBc{c > 0.0   ? BcType::outlet
+                                                : c < 0.0 ? BcType::inlet
+                                                          : BcType::slip};
+  }
   fs.boundary.face[4] = fluid::FaceBc{fluid::BcType::wall_function};
   fs.boundary.face[4].roughness = s.current.bed_roughness;
   fs.time.dt_max = s.fluid.dt_max;

@@ -19,6 +19,7 @@ namespace {
 struct BedResult {
   double dp_grid, dp_law, dp_ergun, eps_bed;
   double grad_grid, grad_law;  ///< pressure gradient in the middle half of the bed [Pa/m]
+  double grad_ergun;           ///< Ergun's dp / L [Pa/m]
 };
 
 BedResult packed_bed(double U, const DragLaw& law, MapMode mode) {
@@ -92,6 +93,7 @@ BedResult packed_bed(double U, const DragLaw& law, MapMode mode) {
   const int i1 = nu_up + nb / 4, i2 = nu_up + 3 * nb / 4;
   r.grad_grid = (plane(i1) - plane(i2)) / ((i2 - i1) * a);
   r.grad_law = r.dp_law / L;
+  r.grad_ergun = r.dp_ergun / L;
   r.eps_bed = s.fields().alpha[g.cells().id(nu_up + nb / 2, nw / 2, nw / 2)];
   return r;
 }
@@ -117,6 +119,34 @@ TEST(TwoWayPackedBed, PressureDropOfTheDragLawAndErgun) {
                     r.dp_law / r.dp_ergun);
         EXPECT_NEAR(r.grad_grid / r.grad_law, 1.0, 0.01) << name << " U = " << U;
       }
+}
+
+}  // namespace
+}  // namespace riprap::coupling
+
+namespace riprap::coupling {
+namespace {
+
+// Gidaspow (1994, drag_laws.hpp): Ergun's branch below eps = 0.8, so the grid's pressure drop
+// across the fixed bed is Ergun's (ORACLES 7.4 oracle, CFD/octave/totalPressureDrop.m of
+// ErgunTestMPI) at every U below minimum fluidisation (U_mf = 0.01454 m/s for these stones).
+// Measured as the gradient over the middle half of the bed (layers 4 to 12 of 16), away from its
+// two ends, which the kernel smears over ~2 sigma and the centre mapping's face averaging of
+// alpha_f shifts by half a cell: the oracle is the bed's intrinsic resistance, dp / L. Both
+// mappings; the stones' own eps is also checked against the lattice's (else a wrong bed could give
+// a right gradient).
+TEST(TwoWayPackedBed, GidaspowGivesErgunBelowMinimumFluidisation) {
+  const double eps = 0.451335;
+  std::printf("gidaspow map     U [m/s]  eps_mid  grad grid/Ergun\n");
+  for (const MapMode mode : {MapMode::kernel, MapMode::centre})
+    for (double U : {0.002, 0.005, 0.01, 0.0145}) {
+      const BedResult r = packed_bed(U, Gidaspow{}, mode);
+      std::printf("         %-7s %.4f   %.4f   %.4f\n",
+                  mode == MapMode::kernel ? "kernel" : "centre", U, r.eps_bed,
+                  r.grad_grid / r.grad_ergun);
+      EXPECT_NEAR(r.eps_bed, eps, 0.01 * eps);
+      EXPECT_NEAR(r.grad_grid / r.grad_ergun, 1.0, 0.05) << "U = " << U;
+    }
 }
 
 }  // namespace
