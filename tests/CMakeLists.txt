@@ -16,7 +16,7 @@ endfunction()
 
 # RIPRAP_SKIP_AREAS (a ;-list) leaves areas out of a developer build while they are in flux.
 set(RIPRAP_SKIP_AREAS "" CACHE STRING "Test/bench areas to leave out of this build")
-foreach(area IN ITEMS unit verification regression dem fluid twoway images io desk fuzz stress)
+foreach(area IN ITEMS unit verification regression dem fluid twoway images io desk fuzz stress turbulence)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt AND NOT area IN_LIST RIPRAP_SKIP_AREAS)
     add_subdirectory(${area})
   endif()

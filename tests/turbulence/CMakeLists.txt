@@ -1,0 +1,3 @@
+riprap_add_test(test_turbulence turbulence
+  SOURCES dispersion_test.cpp
+  LIBS riprap_coupling)
