@@ -27,6 +27,12 @@ coupling::OneWayModel make_one_way_model(const Scene& s) {
     m.bed_layer = fluid::Current(bed, s.water.depth);
     m.bed_layer_mean = coupling::bed_layer_depth_mean(m);
   }
+  if (s.water.present && s.turbulence.enabled()) {
+    m.turbulence = coupling::turbulence::make_statistics(
+        s.turbulence, s.water.depth, m.current.depth_mean(), s.current.bed_roughness);
+    m.turbulence_step = s.turbulence.time_step;
+    m.seed = s.seed;
+  }
   return m;
 }
 

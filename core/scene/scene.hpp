@@ -13,6 +13,7 @@
 #include "coupling/one_way.hpp"
 #include "coupling/simulation.hpp"
 #include "dem/dem_model.hpp"
+#include "coupling/turbulence/statistics.hpp"
 #include "fluid/current.hpp"
 #include "scene/bed.hpp"
 #include "scene/gradation.hpp"
@@ -144,6 +145,8 @@ struct Scene {
   /// /current/bed_layer: "log" (true, default): stones on the bed or the deposit in a uniform
   /// current feel the rough-bed log law of the same depth mean (coupling::near_bed_velocity).
   bool bed_layer = true;
+  /// /current/turbulence: stochastic dispersion of the one-way tier (none by default).
+  coupling::turbulence::TurbulenceSpec turbulence;
   coupling::Box2 domain;
   double bed_slope_deg = 0.0;  ///< kept for readers of the old field; see bed
   BedSpec bed;

@@ -45,6 +45,10 @@ const Probe kProbes[] = {
     {"point", R"({"stones": {"sphericity": 0.8}})"},
     {"point",
      R"({"stones": {"shape": {"rock": {"sphericity": 0.8}}}, "fluid": {"cell_size": 0.5}})"},
+    {"point", R"({"current": {"turbulence": {"model": "nezu_nakagawa",
+      "coefficients": [2.30, 1.63, 1.27], "friction_velocity": 0.1, "time_step": 0.01}}})"},
+    {"point", R"({"current": {"turbulence": {"model": "homogeneous", "sigma": [0.1, 0.1, 0.1],
+      "lagrangian_time": 2.0, "eulerian_length": 1.0}}})"},
 };
 
 struct Node {

@@ -168,7 +168,7 @@ void read_current(const ObjectReader& top, Scene& s) {
   if (!top.given("current")) return;
   const ObjectReader r(top.at("current"), top.ptr("current"),
                        {"profile", "mean_speed", "direction_deg", "bed_roughness", "exponent",
-                        "table", "ramp_time", "bed_layer"});
+                        "table", "ramp_time", "bed_layer", "turbulence"});
   fluid::CurrentSpec& c = s.current;
   const std::string p = r.choice("profile", "uniform", {"uniform", "log", "power", "table"});
   c.profile = p == "log"     ? fluid::ProfileKind::log
@@ -182,6 +182,7 @@ void read_current(const ObjectReader& top, Scene& s) {
   c.exponent = r.number("exponent", 7.0, Range::closed(1.0, 50.0));
   c.ramp_time = r.number("ramp_time", 0.0, limits::time());
   s.bed_layer = r.choice("bed_layer", "log", {"log", "none"}) == "log";
+  read_turbulence(r, s);
   const bool log_law = c.profile == fluid::ProfileKind::log ||
                        (c.profile == fluid::ProfileKind::uniform && s.bed_layer);
   if (log_law && s.water.present && c.bed_roughness / 30.0 >= 0.5 * s.water.depth) {

@@ -8,6 +8,8 @@ namespace riprap::scene {
 
 void read_stones(const ObjectReader& top, Scene& s);
 void read_current(const ObjectReader& top, Scene& s);
+/// /current/turbulence (turbulence_section.cpp); cur: the /current reader.
+void read_turbulence(const ObjectReader& cur, Scene& s);
 void read_bed(const ObjectReader& top, Scene& s);
 void read_material(const ObjectReader& top, Scene& s);
 void read_contact(const ObjectReader& top, Scene& s);
