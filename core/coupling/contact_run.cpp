@@ -80,10 +80,7 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
     return l;
   }
   const double rho = m.water.density, vol = sphere_volume(2.0 * p_.radius[i]);
-  // One field for every stone (one_way.hpp); stones in the water column also see the turbulent
-  // velocity of their random walk (updated at the outer steps, advance_with_contacts).
-  const Vec3 u = current_velocity(m, x, t) +
-                 (walk_ && !near_bed(i) ? turbulent_velocity(m, *walk_, i, x) : Vec3::Zero());
+  const Vec3 u = current_velocity(m, x, t);  // one field for every stone (one_way.hpp)
   const Vec3 dudt = current_acceleration(m, x, t);
   l.drag_coeff = drag_beta(m.drag, {2.0 * p_.radius[i], (u - v).norm(), rho, m.water.viscosity, 1.0,
                                     m.drag_clamps.get()});
@@ -130,12 +127,6 @@ void OneWaySimulation::advance_with_contacts(double t1) {
         }
       }
       any_active |= p_.active[i] != 0;
-    }
-    if (walk_) {  // the random walks of the stones in the water column, at this outer step
-      for (std::size_t i = 0; i < p_.size(); ++i) {
-        if (p_.active[i] != 0 && tracks_[i].status == StoneStatus::moving && !near_bed(i))
-          update_turbulence(m, *walk_, i, p_.x[i], p_.v[i], t);
-      }
     }
     if (any_active) {
       const dem::AdvanceStats st = dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads);

@@ -15,16 +15,15 @@ struct StepEnd {
 };
 
 // Classical RK4 for the second-order system x' = v, v' = a(x, v, t).
-// ut: turbulent velocity seen, held over the step (the walk changes only at its grid times).
 StepEnd rk4(const OneWayModel& m, const StoneBody& b, bool sub, const Vec3& x, const Vec3& v,
-            double t, double h, const Vec3& ut) {
-  const Vec3 a1 = stone_acceleration(m, b, sub, x, v, t, ut);
+            double t, double h) {
+  const Vec3 a1 = stone_acceleration(m, b, sub, x, v, t);
   const Vec3 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
-  const Vec3 a2 = stone_acceleration(m, b, sub, x2, v2, t + 0.5 * h, ut);
+  const Vec3 a2 = stone_acceleration(m, b, sub, x2, v2, t + 0.5 * h);
   const Vec3 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
-  const Vec3 a3 = stone_acceleration(m, b, sub, x3, v3, t + 0.5 * h, ut);
+  const Vec3 a3 = stone_acceleration(m, b, sub, x3, v3, t + 0.5 * h);
   const Vec3 x4 = x + h * v3, v4 = v + h * a3;
-  const Vec3 a4 = stone_acceleration(m, b, sub, x4, v4, t + h, ut);
+  const Vec3 a4 = stone_acceleration(m, b, sub, x4, v4, t + h);
   return {x + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
           v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)};
 }
@@ -128,26 +127,12 @@ Vec3 current_acceleration(const OneWayModel& m, const Vec3& x, double t) {
   return (near_bed_factor(m, x) / m.bed_layer_mean) * m.current.acceleration(p, t);
 }
 
-Vec3 turbulent_velocity(const OneWayModel& m, const turbulence::StochasticVelocity& walk,
-                        std::size_t i, const Vec3& x) {
-  const double zb = m.bed.height(x.x(), x.y());
-  return walk.fluctuation(i, x.z() - zb, m.water.depth - zb);
-}
-
-Vec3 update_turbulence(const OneWayModel& m, turbulence::StochasticVelocity& walk, std::size_t i,
-                       const Vec3& x, const Vec3& v, double t) {
-  const double zb = m.bed.height(x.x(), x.y());
-  const Vec3 slip = current_velocity(m, x, t) + turbulent_velocity(m, walk, i, x) - v;
-  walk.advance_to(i, t, x.z() - zb, m.water.depth - zb, slip);
-  return turbulent_velocity(m, walk, i, x);
-}
-
 Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
-                        const Vec3& v, double t, const Vec3& u_turb) {
+                        const Vec3& v, double t) {
   if (!submerged) return m.gravity;
   const double vol = sphere_volume(b.diameter);
   const double rho = m.water.density;
-  const Vec3 ur = current_velocity(m, x, t) + u_turb - v;
+  const Vec3 ur = current_velocity(m, x, t) - v;
   const double beta =
       drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
   const Vec3 dudt = current_acceleration(m, x, t);
@@ -165,9 +150,8 @@ Vec3 near_bed_acceleration(const OneWayModel& m, const Vec3& x, double t) {
 }
 
 Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Vec3& x,
-                 const Vec3& v, double t, bool near_bed, const Vec3& u_turb) {
-  if (moving && !near_bed)
-    return b.mass * (stone_acceleration(m, b, true, x, v, t, u_turb) - m.gravity);
+                 const Vec3& v, double t, bool near_bed) {
+  if (moving && !near_bed) return b.mass * (stone_acceleration(m, b, true, x, v, t) - m.gravity);
   const double vol = sphere_volume(b.diameter), rho = m.water.density;
   const Vec3 u = near_bed ? near_bed_velocity(m, x, t) : current_velocity(m, x, t);
   const Vec3 dudt = near_bed ? near_bed_acceleration(m, x, t) : current_acceleration(m, x, t);
@@ -209,8 +193,7 @@ double terminal_speed(const OneWayModel& m, const StoneBody& b) {
 }
 
 void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, double t0, double t1,
-                   Vec3& x, Vec3& v, StoneTrack& tr, turbulence::StochasticVelocity* walk,
-                   std::size_t index) {
+                   Vec3& x, Vec3& v, StoneTrack& tr) {
   if (tr.status == StoneStatus::pending) {
     if (tr.release_time >= t1) return;
     start_stone(m, x, v, tr);
@@ -236,12 +219,7 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
                                " s at t = " + std::to_string(t) + " s");
     }
     double h = std::min(h_phys, remaining);
-    Vec3 ut = Vec3::Zero();
-    if (walk != nullptr && tr.submerged) {  // the step ends on the walk's next grid time
-      ut = update_turbulence(m, *walk, index, x, v, t);
-      h = std::min(h, walk->next_time(index) - t);
-    }
-    StepEnd e = rk4(m, b, tr.submerged, x, v, t, h, ut);
+    StepEnd e = rk4(m, b, tr.submerged, x, v, t, h);
     check_finite(e, id, t);
     ++tr.steps;
     double s_best = 2.0;
@@ -258,7 +236,7 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
     consider(first_root(g_exit, x, v, e.x, e.v, h), Event::exit);
     if (ev != Event::none && s_best < 1.0) {
       h *= s_best;  // redo the step so that it ends on the event
-      e = rk4(m, b, tr.submerged, x, v, t, h, ut);
+      e = rk4(m, b, tr.submerged, x, v, t, h);
       check_finite(e, id, t);
       ++tr.steps;
     }

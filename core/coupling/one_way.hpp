@@ -27,7 +27,6 @@
 #include "common/bed_surface.hpp"
 #include "common/vec3.hpp"
 #include "coupling/drag_laws.hpp"
-#include "coupling/turbulence/langevin.hpp"
 #include "fluid/current.hpp"
 
 namespace riprap::coupling {
@@ -67,22 +66,7 @@ struct OneWayModel {
   /// of the model. One-way stones are isolated (eps = 1), so it stays 0 until two-way passes
   /// grid values.
   std::shared_ptr<DragClamps> drag_clamps = std::make_shared<DragClamps>();
-  /// Turbulent dispersion (/current/turbulence, coupling/turbulence/langevin.hpp): the
-  /// statistics (null: none, the mean current only), the random walk's grid step [s] and the
-  /// scene seed its draws derive from. Stones in the water column see current + u'; stones on
-  /// the bed or the deposit see the mean current.
-  std::shared_ptr<const turbulence::TurbulenceStatistics> turbulence;
-  double turbulence_step = 0.01;
-  std::uint64_t seed = 1;
 };
-
-/// Turbulent velocity the stone of walker i sees at x (zero before its walker started) [m/s].
-Vec3 turbulent_velocity(const OneWayModel& m, const turbulence::StochasticVelocity& walk,
-                        std::size_t i, const Vec3& x);
-/// Brings walker i to time t for a stone at (x, v) (crossing-trajectory slip from the field it
-/// saw) and returns its turbulent velocity at x [m/s].
-Vec3 update_turbulence(const OneWayModel& m, turbulence::StochasticVelocity& walk, std::size_t i,
-                       const Vec3& x, const Vec3& v, double t);
 
 /// (1/H) integral_0^H min(1, u_log(z)/u_profile(z)) dz of m.bed_layer over the flat column
 /// (midpoint rule on 4000 cells graded toward the bed; 1 without a bed layer).
@@ -144,15 +128,14 @@ Vec3 near_bed_velocity(const OneWayModel& m, const Vec3& x, double t);
 Vec3 near_bed_acceleration(const OneWayModel& m, const Vec3& x, double t);
 
 /// Right-hand side of (1): acceleration of a stone at state (x, v), time t.
-/// u_turb: the turbulent velocity the stone sees on top of the current (zero: none).
 Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
-                        const Vec3& v, double t, const Vec3& u_turb = Vec3::Zero());
+                        const Vec3& v, double t);
 /// Force the water exerts on a submerged stone [N]: buoyancy + drag + the pressure-gradient and
 /// added-mass terms of (1). For a moving stone this is m dv/dt - m g; for a stone held still
 /// (landed, moving = false) the added-mass reaction vanishes.
 /// near_bed: the stone touches the bed or the deposit (near_bed_velocity; held still formula).
 Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Vec3& x,
-                 const Vec3& v, double t, bool near_bed = false, const Vec3& u_turb = Vec3::Zero());
+                 const Vec3& v, double t, bool near_bed = false);
 /// Drag relaxation time tau_p of (1) at state (x, v) [s]; +inf in air.
 double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
                        const Vec3& v, double t);
@@ -162,10 +145,7 @@ double terminal_speed(const OneWayModel& m, const StoneBody& b);
 
 /// Advances one stone from t0 to t1 (or to its landing or exit, whichever first). x, v are
 /// updated; track records events. Throws NumericalError on NaN or a collapsing step.
-/// walk (turbulence on): the random walks, index: this stone's; its steps end on the walk's grid
-/// times and it sees current + u' while submerged.
 void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, double t0, double t1,
-                   Vec3& x, Vec3& v, StoneTrack& track,
-                   turbulence::StochasticVelocity* walk = nullptr, std::size_t index = 0);
+                   Vec3& x, Vec3& v, StoneTrack& track);
 
 }  // namespace riprap::coupling

@@ -49,12 +49,6 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
     two_way_ = std::make_shared<TwoWayCoupler>(two_way, model_);
   }
   if (contacts.enabled) prepare_contacts(contacts);
-  // Turbulent dispersion belongs to the one-way tier: the two-way grid resolves its own flow.
-  if (model_.turbulence && model_.water.present && !two_way_) {
-    walk_.emplace(model_.turbulence, model_.seed, model_.current.spec().direction_deg,
-                  model_.turbulence_step);
-    walk_->resize(p_.id);
-  }
   record_frame();
 }
 
@@ -147,8 +141,7 @@ void OneWaySimulation::advance_point_particles(double t1) {
     const auto i = static_cast<std::size_t>(k);
     try {
       const StoneBody body{2.0 * p_.radius[i], p_.mass[i]};
-      advance_stone(model_, body, p_.id[i], t_, t1, p_.x[i], p_.v[i], tracks_[i],
-                    walk_ ? &*walk_ : nullptr, i);
+      advance_stone(model_, body, p_.id[i], t_, t1, p_.x[i], p_.v[i], tracks_[i]);
       p_.active[i] = tracks_[i].status == StoneStatus::moving ? 1 : 0;
     } catch (...) {
 #pragma omp critical(riprap_one_way_error)
@@ -173,13 +166,9 @@ void OneWaySimulation::record_frame() {
     const StoneTrack& tr = tracks_[i];
     f.status.push_back(tr.status);
     const bool in_water = tr.status != StoneStatus::pending && tr.submerged;
-    const bool on_bed = contacts() && near_bed(i);
-    const Vec3 ut = walk_ && tr.status == StoneStatus::moving && !on_bed
-                        ? turbulent_velocity(model_, *walk_, i, p_.x[i])
-                        : Vec3::Zero();
     f.fluid_force.push_back(in_water ? fluid_force(model_, {2.0 * p_.radius[i], p_.mass[i]},
                                                    tr.status == StoneStatus::moving, p_.x[i],
-                                                   p_.v[i], t_, on_bed, ut)
+                                                   p_.v[i], t_, contacts() && near_bed(i))
                                      : Vec3::Zero());
   }
   f.contact_force = contacts() ? dem_state_.force : std::vector<Vec3>(tracks_.size(), Vec3::Zero());
@@ -287,7 +276,6 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
     ar.put(rest_speed_);
     save(ar, totals_);
   }
-  if (walk_) walk_->save(ar);  // turbulence on: the walks' state (absent for "none")
 }
 
 void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
@@ -317,7 +305,6 @@ void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frame
     ar.get(rest_speed_);
     restore(ar, totals_);
   }
-  if (walk_) walk_->restore(ar);
   if (tracks_.size() != p_.size() || w_s_.size() != p_.size())
     throw CheckpointError("checkpoint corrupt: per-stone arrays of different lengths");
   frames_ = std::move(frames);

@@ -162,8 +162,6 @@ class OneWaySimulation {
   std::vector<double> rest_speed_;  ///< below this a landed stone counts as at rest [m/s]
   ContactTotals totals_;
   std::shared_ptr<TwoWayCoupler> two_way_;  ///< two-way coupling only
-  /// Turbulent dispersion of the one-way tier (model_.turbulence set): one random walk per stone.
-  std::optional<turbulence::StochasticVelocity> walk_;
 };
 
 }  // namespace riprap::coupling
