@@ -2,7 +2,7 @@
 # DEM and the fluid side (STYLE.md section 1).
 add_library(riprap_coupling STATIC drag_laws.cpp one_way.cpp simulation.cpp contact_run.cpp
                                    fidelity.cpp solid_map.cpp
-                                   fluid_load.cpp grid_flow.cpp events.cpp two_way.cpp
+                                   fluid_load.cpp flow_source.cpp grid_flow.cpp events.cpp two_way.cpp
                                    two_way_run.cpp)
 target_link_libraries(riprap_coupling PUBLIC riprap_dem riprap_fluid OpenMP::OpenMP_CXX fmt::fmt
                       PRIVATE riprap_warnings)

@@ -67,27 +67,12 @@ bool OneWaySimulation::near_bed(std::size_t i) const {
          (i < dem_state_.landing_time.size() && std::isfinite(dem_state_.landing_time[i]));
 }
 
-// Loads of equation (1) of one_way.hpp for the DEM: weight, buoyancy and the current's pressure
-// gradient as an explicit force, drag as beta (u - v) (integrated exactly by the DEM), added
-// mass as inertia. Every stone feels the same current field, on the bed or not.
+// The stones' loads for the DEM: the one load equation (fluid_load.hpp) on the run's flow
+// source: weight, buoyancy and the pressure gradient as an explicit force, drag as beta (u - v)
+// (integrated exactly by the DEM), added mass as inertia. In air: weight only.
 dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, const Vec3& v,
                                                double t) const {
-  const OneWayModel& m = model_;
-  dem::ParticleLoad l;
-  const double mass = p_.mass[i];
-  if (!m.water.present || x.z() >= m.water.depth) {  // in air: weight only
-    l.force = mass * m.gravity;
-    return l;
-  }
-  const double rho = m.water.density, vol = sphere_volume(2.0 * p_.radius[i]);
-  const Vec3 u = current_velocity(m, x, t);  // one field for every stone (one_way.hpp)
-  const Vec3 dudt = current_acceleration(m, x, t);
-  l.drag_coeff = drag_beta(m.drag, {2.0 * p_.radius[i], (u - v).norm(), rho, m.water.viscosity, 1.0,
-                                    m.drag_clamps.get()});
-  l.fluid_velocity = u;
-  l.added_mass = m.added_mass * rho * vol;
-  l.force = (mass - rho * vol) * m.gravity + (1.0 + m.added_mass) * rho * vol * dudt;
-  return l;
+  return fluid_load(load_params_, 2.0 * p_.radius[i], p_.mass[i], flow_->sample(i, x, t), v).load;
 }
 
 void OneWaySimulation::advance_with_contacts(double t1) {
@@ -129,6 +114,8 @@ void OneWaySimulation::advance_with_contacts(double t1) {
       any_active |= p_.active[i] != 0;
     }
     if (any_active) {
+      for (std::size_t i = 0; i < p_.size(); ++i)
+        if (p_.active[i] != 0) flow_->begin_step(i, p_.x[i], p_.v[i], t);
       const dem::AdvanceStats st = dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads);
       totals_.contact_substeps += st.contact_substeps;
       totals_.free_substeps += st.free_substeps;

@@ -12,7 +12,8 @@ StoneLoad fluid_load(const LoadParams& q, double d, double mass, const FlowSampl
     return out;
   }
   const double rho = q.density, vol = sphere_volume(d), eps = f.fluid_fraction;
-  double beta = drag_beta(q.drag, {d, (f.velocity - slip_velocity).norm(), rho, q.viscosity, eps});
+  double beta =
+      drag_beta(q.drag, {d, (f.velocity - slip_velocity).norm(), rho, q.viscosity, eps, q.clamps});
   const double c = q.form == LoadForm::model_a ? 1.0 : 0.0;
   if (q.form == LoadForm::model_b) beta /= eps;
   out.held = (mass - rho * vol) * q.gravity - c * vol * f.pressure_gradient;

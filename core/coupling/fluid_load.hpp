@@ -44,6 +44,7 @@ struct LoadParams {
   DragLaw drag = SchillerNaumann{};
   double added_mass = 0.5;  ///< C_a
   LoadForm form = LoadForm::model_a;
+  DragClamps* clamps = nullptr;  ///< counts drag evaluations with a clamped eps when set
 };
 
 struct StoneLoad {

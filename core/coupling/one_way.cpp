@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "coupling/flow_source.hpp"
 
 namespace riprap::coupling {
 namespace {
@@ -14,16 +15,35 @@ struct StepEnd {
   Vec3 x, v;
 };
 
-// Classical RK4 for the second-order system x' = v, v' = a(x, v, t).
-StepEnd rk4(const OneWayModel& m, const StoneBody& b, bool sub, const Vec3& x, const Vec3& v,
-            double t, double h) {
-  const Vec3 a1 = stone_acceleration(m, b, sub, x, v, t);
+// One stone of the point-particle integrator: the run's flow source and the one load equation
+// (fluid_load.hpp). Below the surface (track.submerged, an event located on the path) the
+// stone takes the water's load wherever an RK4 stage lands; in air its weight only.
+struct PointStone {
+  const LoadParams& q;
+  const FlowSource& flow;
+  std::size_t index;
+  StoneBody b;
+
+  dem::ParticleLoad load(const Vec3& x, const Vec3& v, double t) const {
+    FlowSample f = flow.sample(index, x, t);
+    f.water = true;
+    return fluid_load(q, b.diameter, b.mass, f, v).load;
+  }
+  Vec3 acceleration(bool submerged, const Vec3& x, const Vec3& v, double t) const {
+    if (!submerged) return q.gravity;
+    return load_acceleration(load(x, v, t), b.mass, v);
+  }
+};
+
+// Classical RK4 for the second-order system x' = v, v' = a(x, v, t); a1 = a(x, v, t).
+StepEnd rk4(const PointStone& s, bool sub, const Vec3& x, const Vec3& v, const Vec3& a1, double t,
+            double h) {
   const Vec3 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
-  const Vec3 a2 = stone_acceleration(m, b, sub, x2, v2, t + 0.5 * h);
+  const Vec3 a2 = s.acceleration(sub, x2, v2, t + 0.5 * h);
   const Vec3 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
-  const Vec3 a3 = stone_acceleration(m, b, sub, x3, v3, t + 0.5 * h);
+  const Vec3 a3 = s.acceleration(sub, x3, v3, t + 0.5 * h);
   const Vec3 x4 = x + h * v3, v4 = v + h * a3;
-  const Vec3 a4 = stone_acceleration(m, b, sub, x4, v4, t + h);
+  const Vec3 a4 = s.acceleration(sub, x4, v4, t + h);
   return {x + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
           v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)};
 }
@@ -129,16 +149,9 @@ Vec3 current_acceleration(const OneWayModel& m, const Vec3& x, double t) {
 
 Vec3 stone_acceleration(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
                         const Vec3& v, double t) {
-  if (!submerged) return m.gravity;
-  const double vol = sphere_volume(b.diameter);
-  const double rho = m.water.density;
-  const Vec3 ur = current_velocity(m, x, t) - v;
-  const double beta =
-      drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
-  const Vec3 dudt = current_acceleration(m, x, t);
-  const double m_eff = b.mass + m.added_mass * rho * vol;
-  return ((b.mass - rho * vol) * m.gravity + beta * ur + (1.0 + m.added_mass) * rho * vol * dudt) /
-         m_eff;
+  const PrescribedFlow flow(m);
+  const LoadParams q = load_params(m);
+  return PointStone{q, flow, 0, b}.acceleration(submerged, x, v, t);
 }
 
 Vec3 near_bed_velocity(const OneWayModel& m, const Vec3& x, double t) {
@@ -151,24 +164,26 @@ Vec3 near_bed_acceleration(const OneWayModel& m, const Vec3& x, double t) {
 
 Vec3 fluid_force(const OneWayModel& m, const StoneBody& b, bool moving, const Vec3& x,
                  const Vec3& v, double t, bool near_bed) {
-  if (moving && !near_bed) return b.mass * (stone_acceleration(m, b, true, x, v, t) - m.gravity);
-  const double vol = sphere_volume(b.diameter), rho = m.water.density;
-  const Vec3 u = near_bed ? near_bed_velocity(m, x, t) : current_velocity(m, x, t);
-  const Vec3 dudt = near_bed ? near_bed_acceleration(m, x, t) : current_acceleration(m, x, t);
-  const Vec3 ur = u - v;
-  const double beta =
-      drag_beta(m.drag, {b.diameter, ur.norm(), rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
-  return -rho * vol * m.gravity + beta * ur + (1.0 + m.added_mass) * rho * vol * dudt;
+  FlowSample f = PrescribedFlow(m).sample(0, x, t);
+  f.water = true;
+  return water_force(load_params(m), b.diameter, b.mass, f, v, moving && !near_bed);
 }
+
+namespace {
+
+// tau_p = (m + C_a rho V) / beta of a stone under load l.
+double drag_relaxation(const dem::ParticleLoad& l, double mass) {
+  return (mass + l.added_mass) / l.drag_coeff;
+}
+
+}  // namespace
 
 double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged, const Vec3& x,
                        const Vec3& v, double t) {
   if (!submerged) return std::numeric_limits<double>::infinity();
-  const double rho = m.water.density;
-  const double slip = (current_velocity(m, x, t) - v).norm();
-  const double beta =
-      drag_beta(m.drag, {b.diameter, slip, rho, m.water.viscosity, 1.0, m.drag_clamps.get()});
-  return (b.mass + m.added_mass * rho * sphere_volume(b.diameter)) / beta;
+  const PrescribedFlow flow(m);
+  const LoadParams q = load_params(m);
+  return drag_relaxation(PointStone{q, flow, 0, b}.load(x, v, t), b.mass);
 }
 
 double terminal_speed(const OneWayModel& m, const StoneBody& b) {
@@ -194,6 +209,14 @@ double terminal_speed(const OneWayModel& m, const StoneBody& b) {
 
 void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, double t0, double t1,
                    Vec3& x, Vec3& v, StoneTrack& tr) {
+  PrescribedFlow flow(m);
+  advance_stone(m, flow, load_params(m), 0, b, id, t0, t1, x, v, tr);
+}
+
+void advance_stone(const OneWayModel& m, FlowSource& flow, const LoadParams& q, std::size_t index,
+                   const StoneBody& b, std::int64_t id, double t0, double t1, Vec3& x, Vec3& v,
+                   StoneTrack& tr) {
+  const PointStone stone{q, flow, index, b};
   if (tr.status == StoneStatus::pending) {
     if (tr.release_time >= t1) return;
     start_stone(m, x, v, tr);
@@ -211,7 +234,14 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
   while (t < t1 && tr.status == StoneStatus::moving) {
     const double remaining = t1 - t;
     if (remaining <= 1e-12 * std::max(1.0, std::abs(t1))) break;  // round-off short of t1
-    const double tau = relaxation_time(m, b, tr.submerged, x, v, t);
+    flow.begin_step(index, x, v, t);
+    Vec3 a1 = m.gravity;
+    double tau = std::numeric_limits<double>::infinity();  // in air: no drag relaxation
+    if (tr.submerged) {
+      const dem::ParticleLoad l = stone.load(x, v, t);
+      a1 = load_acceleration(l, b.mass, v);
+      tau = drag_relaxation(l, b.mass);
+    }
     const double h_phys = std::min(m.relaxation_fraction * tau, m.max_step);
     if (!(h_phys > 1e-9)) {
       throw NumericalError("time step", "stone " + std::to_string(id),
@@ -219,7 +249,7 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
                                " s at t = " + std::to_string(t) + " s");
     }
     double h = std::min(h_phys, remaining);
-    StepEnd e = rk4(m, b, tr.submerged, x, v, t, h);
+    StepEnd e = rk4(stone, tr.submerged, x, v, a1, t, h);
     check_finite(e, id, t);
     ++tr.steps;
     double s_best = 2.0;
@@ -236,7 +266,7 @@ void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, do
     consider(first_root(g_exit, x, v, e.x, e.v, h), Event::exit);
     if (ev != Event::none && s_best < 1.0) {
       h *= s_best;  // redo the step so that it ends on the event
-      e = rk4(m, b, tr.submerged, x, v, t, h);
+      e = rk4(stone, tr.submerged, x, v, a1, t, h);
       check_finite(e, id, t);
       ++tr.steps;
     }

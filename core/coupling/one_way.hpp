@@ -8,6 +8,8 @@
 // coefficient of the chosen law at the current slip, u the current at the stone's centre and
 // Du/Dt its material derivative (zero for a steady current; the profiles are functions of z).
 // Buoyancy switches on when the centre crosses the surface; the step is cut exactly there.
+// (1) is not written out here: every path evaluates the one load equation of fluid_load.hpp on
+// the flow source of flow_source.hpp (PrescribedFlow: grad p = -rho Du/Dt, eps = 1, which is (1)).
 //
 // Integration: classical 4th-order Runge-Kutta per stone with its own step
 //   h = min(f tau_p, h_max),  tau_p = (m + C_a rho V) / beta      (drag relaxation time)
@@ -27,6 +29,7 @@
 #include "common/bed_surface.hpp"
 #include "common/vec3.hpp"
 #include "coupling/drag_laws.hpp"
+#include "coupling/fluid_load.hpp"
 #include "fluid/current.hpp"
 
 namespace riprap::coupling {
@@ -143,9 +146,17 @@ double relaxation_time(const OneWayModel& m, const StoneBody& b, bool submerged,
 /// drag law (not by time stepping) [m/s].
 double terminal_speed(const OneWayModel& m, const StoneBody& b);
 
+class FlowSource;
+
 /// Advances one stone from t0 to t1 (or to its landing or exit, whichever first). x, v are
 /// updated; track records events. Throws NumericalError on NaN or a collapsing step.
+/// The stone feels the model's prescribed current.
 void advance_stone(const OneWayModel& m, const StoneBody& b, std::int64_t id, double t0, double t1,
                    Vec3& x, Vec3& v, StoneTrack& track);
+/// The same for stone `index` of a run in the flow of `flow` (flow_source.hpp: begin_step at
+/// every step of the stone, sample at each RK4 stage) under the loads q (fluid_load.hpp).
+void advance_stone(const OneWayModel& m, FlowSource& flow, const LoadParams& q, std::size_t index,
+                   const StoneBody& b, std::int64_t id, double t0, double t1, Vec3& x, Vec3& v,
+                   StoneTrack& track);
 
 }  // namespace riprap::coupling

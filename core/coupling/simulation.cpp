@@ -11,7 +11,10 @@ namespace riprap::coupling {
 OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones,
                                    RunControls controls, ContactSetup contacts,
                                    const TwoWaySetup& two_way)
-    : model_(std::move(model)), controls_(controls) {
+    : model_(std::move(model)),
+      load_params_(load_params(model_)),
+      flow_(std::make_shared<PrescribedFlow>(model_)),
+      controls_(controls) {
   p_.reserve(stones.size());
   tracks_.resize(stones.size());
   w_s_.resize(stones.size());
@@ -50,6 +53,10 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
   }
   if (contacts.enabled) prepare_contacts(contacts);
   record_frame();
+}
+
+void OneWaySimulation::add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
+  flow_ = std::make_shared<PerturbedFlow>(std::move(flow_), std::move(perturbation));
 }
 
 std::int64_t OneWaySimulation::steps() const {
@@ -141,7 +148,8 @@ void OneWaySimulation::advance_point_particles(double t1) {
     const auto i = static_cast<std::size_t>(k);
     try {
       const StoneBody body{2.0 * p_.radius[i], p_.mass[i]};
-      advance_stone(model_, body, p_.id[i], t_, t1, p_.x[i], p_.v[i], tracks_[i]);
+      advance_stone(model_, *flow_, load_params_, i, body, p_.id[i], t_, t1, p_.x[i], p_.v[i],
+                    tracks_[i]);
       p_.active[i] = tracks_[i].status == StoneStatus::moving ? 1 : 0;
     } catch (...) {
 #pragma omp critical(riprap_one_way_error)
@@ -166,10 +174,15 @@ void OneWaySimulation::record_frame() {
     const StoneTrack& tr = tracks_[i];
     f.status.push_back(tr.status);
     const bool in_water = tr.status != StoneStatus::pending && tr.submerged;
-    f.fluid_force.push_back(in_water ? fluid_force(model_, {2.0 * p_.radius[i], p_.mass[i]},
-                                                   tr.status == StoneStatus::moving, p_.x[i],
-                                                   p_.v[i], t_, contacts() && near_bed(i))
-                                     : Vec3::Zero());
+    if (!in_water) {
+      f.fluid_force.push_back(Vec3::Zero());
+      continue;
+    }
+    FlowSample w = flow_->sample(i, p_.x[i], t_);
+    w.water = true;  // the track's surface event decides (a point particle's entry is on it)
+    const bool free = tr.status == StoneStatus::moving && !(contacts() && near_bed(i));
+    f.fluid_force.push_back(
+        water_force(load_params_, 2.0 * p_.radius[i], p_.mass[i], w, p_.v[i], free));
   }
   f.contact_force = contacts() ? dem_state_.force : std::vector<Vec3>(tracks_.size(), Vec3::Zero());
   if (two_way_) {  // the grid's force on the stones, and the flow at this frame's time
@@ -216,7 +229,7 @@ void restore(ArchiveReader& ar, Frame& f) {
   ar.get(f.status);
 }
 
-// Layout 2: + outer steps, contact particle-steps, contact mode and sleep counts.
+// ContactTotals layout 2: + outer steps, contact particle-steps, contact mode and sleep counts.
 void save(ArchiveWriter& ar, const ContactTotals& c) {
   ar.begin("coupling::ContactTotals", 2);
   ar.put(c.contact_substeps);
@@ -256,9 +269,9 @@ void restore(ArchiveReader& ar, ContactTotals& c) {
 // scene; everything the loop changes is here. Hook for the fluid grid solver: when it joins the
 // loop, its fields (velocity, pressure, fluid fraction, exchange terms, old time levels of PISO)
 // are saved here, after the DEM state, with their own save()/restore() next to the fluid state
-// struct, and the layout version below goes up.
+// struct, and the layout version below goes up. Layout 2: + the flow source's state.
 void OneWaySimulation::save_state(ArchiveWriter& ar) const {
-  ar.begin("coupling::OneWaySimulation", 1);
+  ar.begin("coupling::OneWaySimulation", 2);
   ar.put(static_cast<std::uint64_t>(frames_.size()));
   dem::save(ar, p_);
   ar.put_structs("coupling::StoneTrack", kStoneTrackLayout, tracks_);
@@ -276,12 +289,14 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
     ar.put(rest_speed_);
     save(ar, totals_);
   }
+  ar.begin("coupling::FlowSource", 1);  // the flow source's own state (perturbations)
+  flow_->save(ar);
 }
 
 void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
   if (two_way_)  // the solver's fields are not in the checkpoint yet (two_way.hpp)
     throw CheckpointError("checkpoint: resuming a two-way coupled run is not available yet");
-  ar.begin("coupling::OneWaySimulation", 1);
+  ar.begin("coupling::OneWaySimulation", 2);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");
   const std::vector<std::int64_t> ids = p_.id;
@@ -305,6 +320,8 @@ void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frame
     ar.get(rest_speed_);
     restore(ar, totals_);
   }
+  ar.begin("coupling::FlowSource", 1);
+  flow_->restore(ar);
   if (tracks_.size() != p_.size() || w_s_.size() != p_.size())
     throw CheckpointError("checkpoint corrupt: per-stone arrays of different lengths");
   frames_ = std::move(frames);

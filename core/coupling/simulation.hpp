@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/flow_source.hpp"
 #include "coupling/one_way.hpp"
 #include "coupling/two_way.hpp"
 #include "dem/dem_model.hpp"
@@ -93,6 +94,13 @@ class OneWaySimulation {
   OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls,
                    ContactSetup contacts = {}, const TwoWaySetup& two_way = {});
 
+  /// Adds a per-stone velocity perturbation to the flow the stones feel (flow_source.hpp; e.g.
+  /// turbulent dispersion); call before the first advance_frame(). Its state is saved with the
+  /// run (save_state).
+  void add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation);
+  /// The flow the one-way paths sample (the prescribed current and any perturbations).
+  const FlowSource& flow() const { return *flow_; }
+
   bool finished() const { return finished_; }
   /// Advances to the next frame time (or to the end), records the frame.
   void advance_frame();
@@ -147,6 +155,8 @@ class OneWaySimulation {
   bool all_settled() const;
 
   OneWayModel model_;
+  LoadParams load_params_;            ///< the load equation's parameters (fluid_load.hpp)
+  std::shared_ptr<FlowSource> flow_;  ///< what the stones feel (one-way paths)
   RunControls controls_;
   dem::Particles p_;
   std::vector<StoneTrack> tracks_;
