@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "coupling/turbulence/dispersion.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::scene {
@@ -27,13 +28,22 @@ coupling::OneWayModel make_one_way_model(const Scene& s) {
     m.bed_layer = fluid::Current(bed, s.water.depth);
     m.bed_layer_mean = coupling::bed_layer_depth_mean(m);
   }
-  if (s.water.present && s.turbulence.enabled()) {
-    m.turbulence = coupling::turbulence::make_statistics(
-        s.turbulence, s.water.depth, m.current.depth_mean(), s.current.bed_roughness);
-    m.turbulence_step = s.turbulence.time_step;
-    m.seed = s.seed;
-  }
   return m;
+}
+
+std::shared_ptr<coupling::FlowPerturbation> make_flow_perturbation(
+    const Scene& s, const std::vector<coupling::StoneInit>& stones) {
+  if (!s.water.present || !s.turbulence.enabled()) return nullptr;
+  const fluid::Current current(s.current, s.water.depth);
+  auto stats = coupling::turbulence::make_statistics(s.turbulence, s.water.depth,
+                                                     current.depth_mean(), s.current.bed_roughness);
+  std::vector<std::int64_t> ids;
+  ids.reserve(stones.size());
+  for (const auto& st : stones) ids.push_back(st.id);
+  return std::make_shared<coupling::turbulence::TurbulentDispersion>(
+      coupling::turbulence::StochasticVelocity(std::move(stats), s.seed, s.current.direction_deg,
+                                               s.turbulence.time_step),
+      ids, s.bed.surface, s.water.depth);
 }
 
 coupling::RunControls make_run_controls(const Scene& s) {

@@ -13,6 +13,7 @@
 #include "coupling/one_way.hpp"
 #include "coupling/simulation.hpp"
 #include "dem/dem_model.hpp"
+#include "coupling/flow_source.hpp"
 #include "coupling/turbulence/statistics.hpp"
 #include "fluid/current.hpp"
 #include "scene/bed.hpp"
@@ -191,5 +192,10 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
 /// The contact setup of the run loop: disabled for "contact": {"model": "none"}, and for "auto"
 /// when the scene has fewer than two stones (stone_count: the stones make_stones gave).
 coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_count);
+/// The turbulent dispersion of /current/turbulence for these stones (coupling/turbulence/
+/// dispersion.hpp), to install with OneWaySimulation::add_flow_perturbation; null for "none"
+/// and dry runs.
+std::shared_ptr<coupling::FlowPerturbation> make_flow_perturbation(
+    const Scene& s, const std::vector<coupling::StoneInit>& stones);
 
 }  // namespace riprap::scene

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "common/archive.hpp"
@@ -37,6 +38,7 @@ Landing run(const std::string& text) {
   const auto stones = scene::make_stones(s);
   coupling::OneWaySimulation sim(scene::make_one_way_model(s), stones, scene::make_run_controls(s),
                                  scene::make_contact_setup(s, stones.size()));
+  if (auto p = scene::make_flow_perturbation(s, stones)) sim.add_flow_perturbation(p);
   while (!sim.finished()) sim.advance_frame();
   Landing l;
   const auto& tr = sim.tracks();
@@ -84,18 +86,20 @@ TEST(TurbulentRun, ResumeIsBitIdentical) {
     const scene::Scene s = scene::load_scene_text(text);
     const auto stones = scene::make_stones(s);
     auto make = [&] {
-      return coupling::OneWaySimulation(scene::make_one_way_model(s), stones,
-                                        scene::make_run_controls(s),
-                                        scene::make_contact_setup(s, stones.size()));
+      auto sim = std::make_unique<coupling::OneWaySimulation>(
+          scene::make_one_way_model(s), stones, scene::make_run_controls(s),
+          scene::make_contact_setup(s, stones.size()));
+      sim->add_flow_perturbation(scene::make_flow_perturbation(s, stones));
+      return sim;
     };
-    coupling::OneWaySimulation whole = make(), first = make();
+    auto whole_p = make(), first_p = make(), resumed_p = make();
+    coupling::OneWaySimulation &whole = *whole_p, &first = *first_p, &resumed = *resumed_p;
     for (int k = 0; k < 8; ++k) {
       whole.advance_frame();
       first.advance_frame();
     }
     ArchiveWriter w;
     first.save_state(w);
-    coupling::OneWaySimulation resumed = make();
     ArchiveReader r(w.bytes());
     resumed.restore_state(r, first.frames());
     for (int k = 0; k < 12; ++k) {
