@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/montecarlo.hpp"
 #include "app/plan.hpp"
 #include "common/archive.hpp"
 #include "common/error.hpp"
@@ -86,6 +87,35 @@ int main(int argc, char** argv) {
                        "Accepted distance of the centroid from the target [m] (default 0.05)");
   plan_cmd->add_flag("--quiet,-q", plan.quiet, "No progress");
 
+  // Many runs of one scene (app/ensemble.hpp): Monte Carlo and sweeps, here or through Slurm.
+  riprap::app::MonteCarloOptions mc;
+  auto* mc_cmd = cli.add_subcommand(
+      "montecarlo",
+      "Run the scene's Monte Carlo ensemble (perturbations from its \"uncertainty\" section) in "
+      "parallel: DIR/members/NNNN plus montecarlo.json/.html and landing_probability.csv");
+  riprap::app::SweepOptions sweep;
+  auto* sweep_cmd = cli.add_subcommand(
+      "sweep",
+      "Run the Cartesian product of --vary key=v1,v2,... in parallel: DIR/runs/NNNN "
+      "plus sweep.json/.html (settling time and drift against the first key)");
+  for (auto * [ cmd, e ] :
+       {std::pair{mc_cmd, &mc.ensemble}, std::pair{sweep_cmd, &sweep.ensemble}}) {
+    cmd->add_option("scene", e->scene, "Scene file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--out,-o", e->out, "Output folder (created)")->required();
+    cmd->add_option("--set", e->overrides, "Override one key for every run (repeatable)");
+    cmd->add_option("--jobs,-j", e->jobs, "Runs at a time (default: the hardware threads)");
+    cmd->add_option("--emit", e->emit, "slurm: write a job-array script and its gather step")
+        ->check(CLI::IsMember({"slurm"}));
+    cmd->add_flag("--gather", e->gather, "Only build the aggregate from finished run folders");
+    cmd->add_flag("--quiet,-q", e->quiet, "No progress");
+  }
+  mc_cmd->add_option("--members,-n", mc.members, "Members (default: uncertainty.members, 16)");
+  mc_cmd->add_option("--cell", mc.cell,
+                     "Landing-map cell [m] (default: design.map_cell_size, "
+                     "else twice the median diameter)");
+  sweep_cmd->add_option("--vary", sweep.vary, "key.path=v1,v2,... (repeatable; product)")
+      ->required();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,6 +130,8 @@ int main(int argc, char** argv) {
     if (*plan_cmd) return riprap::app::plan_command(plan);
     if (*schema_cmd) return riprap::app::schema_command();
     if (*init_cmd) return riprap::app::init_command(init_preset);
+    if (*mc_cmd) return riprap::app::montecarlo_command(mc);
+    if (*sweep_cmd) return riprap::app::sweep_command(sweep);
   } catch (const riprap::InputError& e) {
     std::fprintf(stderr, "riprap: error: %s\n", e.what());
     return 2;

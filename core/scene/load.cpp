@@ -140,10 +140,10 @@ void read_output(const ObjectReader& top, Scene& s) {
 }
 
 Scene parse(const Json& j, const std::filesystem::path& base_dir) {
-  const ObjectReader top(
-      j, "",
-      {"name", "description", "seed", "gravity", "water", "current", "domain", "bed", "material",
-       "stones", "release", "fluid", "contact", "time", "output", "check", "design"});
+  const ObjectReader top(j, "",
+                         {"name", "description", "seed", "gravity", "water", "current", "domain",
+                          "bed", "material", "stones", "release", "fluid", "contact", "time",
+                          "output", "check", "design", "uncertainty"});
   // "check": what the sample tests assert (tests/regression/samples_test.cpp); not read here.
   schema_hint(top.ptr("check"), {{"type", "object"}});
   Scene s;
@@ -163,6 +163,7 @@ Scene parse(const Json& j, const std::filesystem::path& base_dir) {
   read_release(top, s);  // needs stones and water
   read_domain(top, s);   // default extent follows the release point
   read_design(top, s);
+  read_uncertainty(top, s);  // after release (explicit stones have no release point)
   cross_check(top, s);
   s.resolved_json = j.dump(2);
   return s;

@@ -10,11 +10,11 @@
 #include "common/vec3.hpp"
 #include "coupling/drag_laws.hpp"
 #include "coupling/fidelity.hpp"
+#include "coupling/flow_source.hpp"
 #include "coupling/one_way.hpp"
 #include "coupling/simulation.hpp"
-#include "dem/dem_model.hpp"
-#include "coupling/flow_source.hpp"
 #include "coupling/turbulence/statistics.hpp"
+#include "dem/dem_model.hpp"
 #include "fluid/current.hpp"
 #include "scene/bed.hpp"
 #include "scene/gradation.hpp"
@@ -136,6 +136,17 @@ struct DesignSpec {
   double map_cell_size = 0.0;  ///< thickness map cell [m]; 0: auto (2 x median resting diameter)
 };
 
+/// /uncertainty: what a Monte Carlo ensemble perturbs (riprap montecarlo; one run ignores it).
+/// Each member m gets a derived seed (so a sampled gradation, the release order and packing and
+/// the turbulence are drawn anew) and normal perturbations of the given standard deviations.
+struct UncertaintySpec {
+  int members = 16;                    ///< default ensemble size
+  double position_error = 0.0;         ///< std of each horizontal release coordinate [m]
+  double heading_error_deg = 0.0;      ///< std of the vessel heading (side_dump, barge) [deg]
+  double current_speed = 0.0;          ///< std of the depth-mean current speed [m/s]
+  double current_direction_deg = 0.0;  ///< std of the current direction [deg]
+};
+
 struct Scene {
   std::string name = "riprap scene";
   std::string description;
@@ -159,6 +170,7 @@ struct Scene {
   TimeSpec time;
   OutputSpec output;
   DesignSpec design;
+  UncertaintySpec uncertainty;
   std::filesystem::path base_dir;  ///< folder of the scene file: relative paths start there
   std::string resolved_json;       ///< the scene as run (overrides applied, comments stripped)
 };

@@ -49,6 +49,8 @@ const Probe kProbes[] = {
       "coefficients": [2.30, 1.63, 1.27], "friction_velocity": 0.1, "time_step": 0.01}}})"},
     {"point", R"({"current": {"turbulence": {"model": "homogeneous", "sigma": [0.1, 0.1, 0.1],
       "lagrangian_time": 2.0, "eulerian_length": 1.0}}})"},
+    {"point", R"({"uncertainty": {"members": 16, "position_error": 1.0, "heading_error_deg": 2.0,
+      "current_speed": 0.1, "current_direction_deg": 3.0}})"},
 };
 
 struct Node {

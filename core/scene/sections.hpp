@@ -16,6 +16,8 @@ void read_contact(const ObjectReader& top, Scene& s);
 void read_release(const ObjectReader& top, Scene& s);
 void read_domain(const ObjectReader& top, Scene& s);
 void read_design(const ObjectReader& top, Scene& s);
+/// /uncertainty (uncertainty_section.cpp): Monte Carlo perturbations.
+void read_uncertainty(const ObjectReader& top, Scene& s);
 /// Checks across sections: release inside water and domain, stones smaller than the depth,
 /// stones denser than water, gravity pointing at the bed, ...
 void cross_check(const ObjectReader& top, const Scene& s);
