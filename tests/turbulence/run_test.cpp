@@ -62,7 +62,7 @@ Landing run(const std::string& text) {
 TEST(TurbulentRun, IdenticalStonesSpreadAroundTheMeanDrift) {
   const Landing calm = run(scene("\"none\""));
   const Landing turb = run(scene("\"nezu_nakagawa\""));
-  EXPECT_LT(calm.sd, 1e-9);  // one point without turbulence
+  EXPECT_LT(calm.sd, 1e-6);  // one point without turbulence (round-off of the release times)
   EXPECT_GT(turb.sd, 0.1);   // not with it
   EXPECT_GT(turb.sd_y, 0.1);
   // The mean drift is the mean current's (the fluctuations have zero mean; drag is nonlinear
