@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "coupling/events.hpp"
 #include "coupling/simulation.hpp"
 #include "dem/advance.hpp"
 
@@ -21,16 +22,6 @@ namespace {
 double time_to_surface(double z0, double vz, double gz, double depth) {
   const double disc = vz * vz - 2.0 * gz * (z0 - depth);
   return (-vz - std::sqrt(std::max(disc, 0.0))) / gz;
-}
-
-// Centre position where a stone that ended at x with velocity v crossed out of the domain box.
-Vec3 exit_point(const Box2& b, const Vec3& x, const Vec3& v) {
-  double s = 0.0;  // how far back along v the boundary lies, in units of v (seconds)
-  if (x.x() > b.x1 && v.x() > 0.0) s = std::max(s, (x.x() - b.x1) / v.x());
-  if (x.x() < b.x0 && v.x() < 0.0) s = std::max(s, (x.x() - b.x0) / v.x());
-  if (x.y() > b.y1 && v.y() > 0.0) s = std::max(s, (x.y() - b.y1) / v.y());
-  if (x.y() < b.y0 && v.y() < 0.0) s = std::max(s, (x.y() - b.y0) / v.y());
-  return x - s * v;
 }
 
 }  // namespace
@@ -97,11 +88,8 @@ void OneWaySimulation::advance_with_contacts(double t1) {
         p_.x[i] = join_x_[i];
         p_.v[i] = join_v_[i];
         p_.active[i] = 1;
-        tr.entered = true;
         tr.submerged = m.water.present;
-        tr.entry_time = join_time_[i];
-        tr.entry_point = join_x_[i];
-        tr.entry_velocity = join_v_[i];
+        record_entry(tr, join_x_[i], join_v_[i], join_time_[i]);
       } else if (!joined) {
         t_next = std::min(t_next, std::max(join_time_[i], tr.release_time));
         if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
@@ -141,28 +129,7 @@ void OneWaySimulation::advance_with_contacts(double t1) {
       dem_state_.t = t_next;
     }
     t = t_next;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      if (p_.active[i] == 0) continue;
-      StoneTrack& tr = tracks_[i];
-      if (tr.status == StoneStatus::moving && std::isfinite(dem_state_.landing_time[i])) {
-        tr.status = StoneStatus::landed;
-        tr.reached_bed = true;
-        tr.landing_time = tr.rest_time = dem_state_.landing_time[i];
-        tr.landing_point = dem_state_.landing_position[i];
-      }
-      if (!m.domain.contains(p_.x[i])) {
-        tr.status = StoneStatus::exited;
-        tr.at_rest = false;
-        tr.exit_point = exit_point(m.domain, p_.x[i], p_.v[i]);
-        tr.exit_time = t - (p_.x[i] - tr.exit_point).norm() / std::max(p_.v[i].norm(), 1e-300);
-        p_.active[i] = 0;
-        continue;
-      }
-      if (tr.status == StoneStatus::landed) {
-        tr.at_rest = p_.v[i].norm() < rest_speed_[i];
-        if (!tr.at_rest) tr.rest_time = t;
-      }
-    }
+    update_events(m.domain, p_, dem_state_, tracks_, rest_speed_, t);
   }
 }
 

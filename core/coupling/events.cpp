@@ -16,44 +16,41 @@ Vec3 exit_point(const Box2& b, const Vec3& x, const Vec3& v) {
   return x - s * v;
 }
 
-void land(StoneTrack& tr, const Vec3& x, const Vec3& v, double t) {
+}  // namespace
+
+void record_entry(StoneTrack& tr, const Vec3& x, const Vec3& v, double t) {
+  tr.entered = true;
+  tr.entry_time = t;
+  tr.entry_point = x;
+  tr.entry_velocity = v;
+}
+
+void record_landing(StoneTrack& tr, const Vec3& x, double t) {
   tr.status = StoneStatus::landed;
   tr.reached_bed = true;
   tr.landing_time = tr.rest_time = t;
   tr.landing_point = x;
-  tr.landing_velocity = v;
 }
 
-}  // namespace
+void record_exit(StoneTrack& tr, const Vec3& x, double t) {
+  tr.status = StoneStatus::exited;
+  tr.at_rest = false;
+  tr.exit_time = t;
+  tr.exit_point = x;
+}
 
 void update_events(const Box2& domain, dem::Particles& p, const dem::DemState& st,
                    std::vector<StoneTrack>& tracks, const std::vector<double>& rest_speed,
                    double t) {
-  const dem::PairList& pl = st.pairs;
-  if (pl.offset.size() == p.size() + 1) {
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::uint32_t k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
-        const std::size_t j = pl.partner[k];
-        if (p.active[i] == 0 || p.active[j] == 0) continue;
-        if ((p.x[i] - p.x[j]).squaredNorm() >= std::pow(p.radius[i] + p.radius[j], 2)) continue;
-        const bool li = tracks[i].status == StoneStatus::landed;
-        const bool lj = tracks[j].status == StoneStatus::landed;
-        if (li && !lj && tracks[j].status == StoneStatus::moving)
-          land(tracks[j], p.x[j], p.v[j], t);
-        if (lj && !li && tracks[i].status == StoneStatus::moving)
-          land(tracks[i], p.x[i], p.v[i], t);
-      }
-  }
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.active[i] == 0) continue;
     StoneTrack& tr = tracks[i];
+    // The DEM does not keep the velocity at the stamp: landing_velocity stays unset here.
     if (tr.status == StoneStatus::moving && std::isfinite(st.landing_time[i]))
-      land(tr, st.landing_position[i], p.v[i], st.landing_time[i]);
+      record_landing(tr, st.landing_position[i], st.landing_time[i]);
     if (!domain.contains(p.x[i])) {
-      tr.status = StoneStatus::exited;
-      tr.at_rest = false;
-      tr.exit_point = exit_point(domain, p.x[i], p.v[i]);
-      tr.exit_time = t - (p.x[i] - tr.exit_point).norm() / std::max(p.v[i].norm(), 1e-300);
+      const Vec3 xe = exit_point(domain, p.x[i], p.v[i]);
+      record_exit(tr, xe, t - (p.x[i] - xe).norm() / std::max(p.v[i].norm(), 1e-300));
       p.active[i] = 0;
       continue;
     }

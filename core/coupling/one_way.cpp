@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "coupling/events.hpp"
 #include "coupling/flow_source.hpp"
 
 namespace riprap::coupling {
@@ -84,12 +85,7 @@ void start_stone(const OneWayModel& m, const Vec3& x, const Vec3& v, StoneTrack&
   tr.release_point = x;
   tr.submerged = m.water.present && x.z() < m.water.depth;
   // Released under water (or in a dry run): the water-entry point is the release point.
-  if (tr.submerged || !m.water.present) {
-    tr.entered = true;
-    tr.entry_time = tr.release_time;
-    tr.entry_point = x;
-    tr.entry_velocity = tr.release_velocity;
-  }
+  if (tr.submerged || !m.water.present) record_entry(tr, x, tr.release_velocity, tr.release_time);
 }
 
 }  // namespace
@@ -277,24 +273,17 @@ void advance_stone(const OneWayModel& m, FlowSource& flow, const LoadParams& q, 
       case Event::none:
         break;
       case Event::surface:
-        tr.submerged = tr.entered = true;
-        tr.entry_time = t;
-        tr.entry_point = x;
-        tr.entry_velocity = v;
+        tr.submerged = true;
+        record_entry(tr, x, v, t);
         break;
       case Event::bed:
-        tr.status = StoneStatus::landed;
-        tr.reached_bed = true;
-        tr.landing_time = tr.rest_time = t;
-        tr.at_rest = true;
-        tr.landing_point = x;
+        record_landing(tr, x, t);
         tr.landing_velocity = v;
-        v.setZero();  // bed model "stop": no contact mechanics yet
+        tr.at_rest = true;
+        v.setZero();  // bed model "stop": no contact mechanics
         break;
       case Event::exit:
-        tr.status = StoneStatus::exited;
-        tr.exit_time = t;
-        tr.exit_point = x;
+        record_exit(tr, x, t);
         break;
     }
   }
