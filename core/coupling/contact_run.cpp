@@ -133,8 +133,22 @@ void OneWaySimulation::advance_with_contacts(double t1) {
   }
 }
 
-void OneWaySimulation::advance_frame_with_contacts() {
-  const double h = controls_.outer_step;
+double OneWaySimulation::outer_step() const {
+  if (!two_way_) return controls_.outer_step;
+  const fluid::TimeSpec& ts = two_way_->solver().spec().time;
+  return ts.fixed_dt > 0.0 ? ts.fixed_dt : ts.dt_max;
+}
+
+void OneWaySimulation::advance_outer(double t1) {
+  if (two_way_) {
+    advance_two_way(t1);
+  } else {
+    advance_with_contacts(t1);
+  }
+}
+
+void OneWaySimulation::advance_frame_on_grid() {
+  const double h = outer_step();
   const double eps = 1e-6 * h;
   double t1 = frames_.back().time + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
@@ -145,7 +159,7 @@ void OneWaySimulation::advance_frame_with_contacts() {
     double target = k * h;
     if (!controls_.auto_end && target > controls_.end_time - eps) target = controls_.end_time;
     if (target > t1 + eps) break;  // the frame falls inside the next outer step
-    advance_with_contacts(target);
+    advance_outer(target);
     t_ = target;
     if (controls_.auto_end && all_settled()) {
       finished_ = true;  // rest is judged at every outer step; the last frame is recorded here
@@ -172,9 +186,15 @@ void OneWaySimulation::record_frame_ahead(double t_f) {
   dem::DemState st = dem_state_;
   const ContactTotals totals = totals_;
   const double t = t_;
-  advance_with_contacts(t_f);
+  ArchiveWriter coupler;  // two-way: the grid solver and the exchange go back as well
+  if (two_way_) two_way_->save_state(coupler);
+  advance_outer(t_f);
   t_ = t_f;
   record_frame();
+  if (two_way_) {
+    ArchiveReader r(coupler.bytes());
+    two_way_->restore_state(r);
+  }
   p_ = std::move(p);
   tracks_ = std::move(tracks);
   dem_state_ = std::move(st);

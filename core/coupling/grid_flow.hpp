@@ -6,6 +6,7 @@
 // sum_cells K_c u_c exactly (two_way.hpp).
 #include <vector>
 
+#include "common/archive.hpp"
 #include "common/vec3.hpp"
 #include "coupling/fluid_load.hpp"
 #include "coupling/solid_map.hpp"
@@ -23,6 +24,9 @@ class GridFlow {
   /// Cell velocity made of the interior faces only (boundary faces count 0): what the fluid's
   /// implicit exchange term acts on, for the momentum bookkeeping (two_way.cpp).
   Vec3 interior_velocity(const SolidMap& m, std::size_t k) const { return m.gather(k, u_int_); }
+  /// Checkpoint of the copies (two_way_state.cpp).
+  void save(ArchiveWriter& ar) const;
+  void restore(ArchiveReader& ar);
 
  private:
   std::vector<Vec3> u_, u_old_, u_int_, grad_p_;

@@ -78,31 +78,23 @@ bool OneWaySimulation::all_settled() const {
 
 void OneWaySimulation::advance_frame() {
   if (finished_) return;
-  // One-way with contacts runs on the outer-step grid (contact_run.cpp); two-way steps the
-  // coupled loop to the frame end (two_way_run.cpp); point particles step stone by stone.
-  if (contacts() && !two_way_) {
-    advance_frame_with_contacts();
+  // The DEM paths (one-way with contacts, two-way) run on a fixed outer-step grid whatever the
+  // output cadence (contact_run.cpp); point particles step stone by stone.
+  if (contacts()) {
+    advance_frame_on_grid();
     return;
   }
   double t1 = t_ + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
-  if (two_way_) {
-    advance_two_way(t1);
-  } else {
-    advance_point_particles(t1);
-  }
+  advance_point_particles(t1);
   t_ = t1;
   if (controls_.auto_end && all_settled()) {
-    // Point particles end at the last event rather than at the frame boundary after it (with
-    // contacts, advance_frame_with_contacts judges rest at every outer step; two-way at frame
-    // ends).
-    if (!two_way_) {
-      double t_last = frames_.back().time;
-      for (const auto& tr : tracks_) {
-        t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
-      }
-      t_ = t_last;
+    // Point particles end at the last event rather than at the frame boundary after it.
+    double t_last = frames_.back().time;
+    for (const auto& tr : tracks_) {
+      t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
     }
+    t_ = t_last;
     finished_ = true;
   } else if (!controls_.auto_end && t_ >= controls_.end_time) {
     finished_ = true;
@@ -269,7 +261,8 @@ void restore(ArchiveReader& ar, ContactTotals& c) {
 // scene; everything the loop changes is here. Hook for the fluid grid solver: when it joins the
 // loop, its fields (velocity, pressure, fluid fraction, exchange terms, old time levels of PISO)
 // are saved here, after the DEM state, with their own save()/restore() next to the fluid state
-// struct, and the layout version below goes up. Layout 2: + the flow source's state.
+// struct, and the layout version below goes up. Layout 2: + the flow source's state and the
+// two-way coupler's (TwoWayCoupler::save_state, with the grid solver's fields).
 void OneWaySimulation::save_state(ArchiveWriter& ar) const {
   ar.begin("coupling::OneWaySimulation", 2);
   ar.put(static_cast<std::uint64_t>(frames_.size()));
@@ -291,11 +284,12 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
   }
   ar.begin("coupling::FlowSource", 1);  // the flow source's own state (perturbations)
   flow_->save(ar);
+  ar.put(two_way_ != nullptr);
+  if (two_way_) two_way_->save_state(ar);  // solver fields, exchange, audit, totals, clock
 }
 
-void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
-  if (two_way_)  // the solver's fields are not in the checkpoint yet (two_way.hpp)
-    throw CheckpointError("checkpoint: resuming a two-way coupled run is not available yet");
+void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames,
+                                     std::vector<fluid::FlowSnapshot> flows) {
   ar.begin("coupling::OneWaySimulation", 2);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");
@@ -322,6 +316,17 @@ void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frame
   }
   ar.begin("coupling::FlowSource", 1);
   flow_->restore(ar);
+  if (ar.get<bool>() != (two_way_ != nullptr))
+    throw CheckpointError(
+        "checkpoint: fluid coupling (one-way / two-way) differs from the scene's");
+  if (two_way_) {
+    if (flows.size() != frames.size())
+      throw CheckpointError("checkpoint: a two-way run needs a flow snapshot with every frame (" +
+                            std::to_string(flows.size()) + " for " + std::to_string(frames.size()) +
+                            " frames)");
+    two_way_->restore_state(ar);
+    two_way_->restore_flow_frames(std::move(flows));
+  }
   if (tracks_.size() != p_.size() || w_s_.size() != p_.size())
     throw CheckpointError("checkpoint corrupt: per-stone arrays of different lengths");
   frames_ = std::move(frames);

@@ -132,14 +132,22 @@ class OneWaySimulation {
   /// Restores a save_state() of a simulation built from the same scene, with the frames it had
   /// recorded; continuing from here is bit-identical to never having stopped. Throws
   /// CheckpointError if the checkpoint does not fit this simulation.
-  void restore_state(ArchiveReader& ar, std::vector<Frame> frames);
+  /// A two-way run also takes the flow snapshot of every frame (the checkpoint's frame log).
+  void restore_state(ArchiveReader& ar, std::vector<Frame> frames,
+                     std::vector<fluid::FlowSnapshot> flows = {});
 
  private:
   void advance_point_particles(double t1);
   void advance_with_contacts(double t1);  // contact_run.cpp
-  /// Contacts: advances on the outer-step grid to the next frame time, records the frame.
-  void advance_frame_with_contacts();
-  /// Contacts: records the frame at t_f (between two outer steps) from a copy of the state
+  /// DEM paths: advances on the outer-step grid to the next frame time, records the frame.
+  void advance_frame_on_grid();
+  /// The outer step of the DEM paths: time.outer_step with contacts; two-way: the coupled
+  /// step's bound fluid.dt_max (or the fixed fluid step; each outer step is split into equal
+  /// coupled steps).
+  double outer_step() const;
+  /// One outer step of the run's step strategy to t1 (one-way contacts or two-way).
+  void advance_outer(double t1);
+  /// DEM paths: records the frame at t_f (between two outer steps) from a copy of the state
   /// advanced to t_f; the state itself stays at t_.
   void record_frame_ahead(double t_f);
   void advance_two_way(double t1);  // two_way_run.cpp

@@ -132,8 +132,8 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
         }
       }
     }
-    // Equal steps to the next stop (frame end or join): a short last step before a frame end
-    // would make the adaptive step (growth-limited) crawl back up over many steps.
+    // Equal steps to the next stop (the run's outer-step grid point or a join): a short last
+    // step before it would make the adaptive step (growth-limited) crawl back up over many steps.
     const double t_stop = t_join - t_ > 1e-4 ? std::min(t1, t_join) : t1;
     const double span = t_stop - t_;
     const double dt = span / std::ceil(span / solver_->next_dt() * (1.0 - 1e-9));

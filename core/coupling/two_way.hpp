@@ -109,6 +109,15 @@ class TwoWayCoupler {
   /// Flow at the recorded frame times (record_flow_frame).
   const std::vector<fluid::FlowSnapshot>& flow_frames() const { return flow_frames_; }
   void record_flow_frame();
+  /// Resume: the flow frames of the checkpoint's frame log (one per stone frame).
+  void restore_flow_frames(std::vector<fluid::FlowSnapshot> frames) {
+    flow_frames_ = std::move(frames);
+  }
+  /// Everything the coupled steps change except the flow frames (two_way_state.cpp): for
+  /// checkpoints and for frames recorded from a copy advanced ahead. Restoring into a coupler
+  /// built from the same setup and stepping on is bit-identical to never having stopped.
+  void save_state(ArchiveWriter& ar) const;
+  void restore_state(ArchiveReader& ar);
   /// Audit of the last completed step: S_n, I_n + E_{n+1} [N s].
   Vec3 last_stone_impulse() const { return audit_s_; }
   Vec3 last_fluid_impulse() const { return audit_f_; }

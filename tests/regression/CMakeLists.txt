@@ -6,3 +6,8 @@ riprap_add_test(test_regression regression
 riprap_add_test(test_regression_landing regression
   SOURCES landing_cadence_test.cpp
   LIBS riprap_scene)
+
+# The two-way run loop: frame rate and checkpoint+resume change no result (issue 12).
+riprap_add_test(test_regression_twoway twoway
+  SOURCES two_way_run_test.cpp
+  LIBS riprap_scene)

@@ -1,0 +1,124 @@
+// The two-way run loop (issue 12): the output cadence changes no physical result (SPEC: "output
+// cadence, thread count and checkpointing never change a physical result"), and a run stopped
+// at a checkpoint and resumed from its state is bit-identical to the straight run (the grid
+// solver's fields, the exchange waiting for the next fluid step, the audit and the clocks are in
+// the state). A three-stone throw into a 1 m/s current on a coarse grid, 1.3 s of it: every
+// stone is in the water, two of them are in contact, the grid flow is disturbed by the stones.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/archive.hpp"
+#include "coupling/simulation.hpp"
+#include "scene/scene.hpp"
+
+namespace riprap {
+namespace {
+
+scene::Scene small_scene(double fps) {
+  return scene::load_scene_file(
+      std::string(RIPRAP_SOURCE_DIR) + "/samples/single-stone.json",
+      {"output.frames_per_second=" + std::to_string(fps), "output.vtk=false", "output.hdf5=false",
+       "output.report=false", "fluid.coupling=two_way", "fluid.cell_size=0.5", "water.depth=4",
+       "release.position=[0.5, 0.0, 3.0]", "domain.x=[-1.0, 4.0]", "domain.y=[-1.0, 1.0]",
+       "stones.gradation.table=[{\"mass\": 16, \"density\": 2650, \"count\": 3}]",
+       "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
+}
+
+std::unique_ptr<coupling::OneWaySimulation> make(const scene::Scene& sc) {
+  const auto stones = scene::make_stones(sc);
+  auto sim = std::make_unique<coupling::OneWaySimulation>(
+      scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
+      scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
+  EXPECT_NE(sim->two_way(), nullptr);
+  return sim;
+}
+
+void expect_same_state(const coupling::OneWaySimulation& a, const coupling::OneWaySimulation& b) {
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    EXPECT_EQ(a.particles().x[i], b.particles().x[i]) << "position of stone " << i;
+    EXPECT_EQ(a.particles().v[i], b.particles().v[i]) << "velocity of stone " << i;
+    EXPECT_EQ(a.particles().omega[i], b.particles().omega[i]) << "spin of stone " << i;
+    EXPECT_EQ(a.tracks()[i].landing_time, b.tracks()[i].landing_time) << "stone " << i;
+  }
+  EXPECT_EQ(a.time(), b.time());
+  const auto& ta = a.two_way()->totals();
+  const auto& tb = b.two_way()->totals();
+  EXPECT_EQ(ta.fluid_steps, tb.fluid_steps);
+  EXPECT_EQ(ta.pressure_iterations, tb.pressure_iterations);
+  EXPECT_EQ(ta.audit_max, tb.audit_max);
+  const fluid::FlowSnapshot fa = fluid::snapshot(a.two_way()->solver());
+  const fluid::FlowSnapshot fb = fluid::snapshot(b.two_way()->solver());
+  EXPECT_EQ(fa.velocity, fb.velocity) << "grid velocity at the end";
+  EXPECT_EQ(fa.pressure, fb.pressure) << "grid pressure at the end";
+}
+
+TEST(TwoWayRun, FrameRateChangesNoResult) {
+  // 20 frames/s puts a frame on every 5th outer step (fluid.dt_max = 0.02 s); 7 frames/s puts
+  // most frames between outer steps (recorded from a copy advanced ahead).
+  auto a = make(small_scene(20.0));
+  auto b = make(small_scene(7.0));
+  while (!a->finished()) a->advance_frame();
+  while (!b->finished()) b->advance_frame();
+  std::printf("fluid steps %lld / %lld, frames %zu / %zu\n",
+              static_cast<long long>(a->two_way()->totals().fluid_steps),
+              static_cast<long long>(b->two_way()->totals().fluid_steps), a->frames().size(),
+              b->frames().size());
+  EXPECT_GT(a->frames().size(), b->frames().size());
+  EXPECT_EQ(a->flow_frames().size(), a->frames().size());
+  EXPECT_EQ(b->flow_frames().size(), b->frames().size());
+  expect_same_state(*a, *b);
+}
+
+TEST(TwoWayRun, ResumedFromItsStateIsBitIdentical) {
+  const scene::Scene sc = small_scene(10.0);
+  auto straight = make(sc);
+  while (!straight->finished()) straight->advance_frame();
+
+  auto first = make(sc);
+  for (int k = 0; k < 6; ++k) first->advance_frame();  // stop at t = 0.6 s
+  ArchiveWriter w;
+  first->save_state(w);
+  auto resumed = make(sc);
+  ArchiveReader r(w.bytes());
+  resumed->restore_state(r, first->frames(), first->flow_frames());
+  EXPECT_TRUE(r.at_end());
+  while (!resumed->finished()) resumed->advance_frame();
+
+  expect_same_state(*straight, *resumed);
+  ASSERT_EQ(straight->frames().size(), resumed->frames().size());
+  for (std::size_t k = 0; k < straight->frames().size(); ++k) {
+    EXPECT_EQ(straight->frames()[k].time, resumed->frames()[k].time) << "frame " << k;
+    EXPECT_EQ(straight->frames()[k].x, resumed->frames()[k].x) << "frame " << k;
+    EXPECT_EQ(straight->frames()[k].fluid_force, resumed->frames()[k].fluid_force) << "frame " << k;
+    EXPECT_EQ(straight->flow_frames()[k].velocity, resumed->flow_frames()[k].velocity)
+        << "flow frame " << k;
+  }
+}
+
+TEST(TwoWayRun, ResumeOfAOneWayStateIntoATwoWayRunIsRefused) {
+  const scene::Scene two = small_scene(10.0);
+  scene::Scene one = scene::load_scene_file(
+      std::string(RIPRAP_SOURCE_DIR) + "/samples/single-stone.json",
+      {"fluid.coupling=one_way", "water.depth=4", "release.position=[0.5, 0.0, 3.0]",
+       "domain.x=[-1.0, 4.0]", "domain.y=[-1.0, 1.0]",
+       "stones.gradation.table=[{\"mass\": 16, \"density\": 2650, \"count\": 3}]",
+       "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
+  const auto stones = scene::make_stones(one);
+  coupling::OneWaySimulation a(scene::make_one_way_model(one), stones,
+                               scene::make_run_controls(one),
+                               scene::make_contact_setup(one, stones.size()));
+  a.advance_frame();
+  ArchiveWriter w;
+  a.save_state(w);
+  auto b = make(two);
+  ArchiveReader r(w.bytes());
+  EXPECT_THROW(b->restore_state(r, a.frames(), {}), CheckpointError);
+}
+
+}  // namespace
+}  // namespace riprap
