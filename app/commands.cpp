@@ -84,9 +84,14 @@ void write_status(const fs::path& dir, const std::string& state, const std::stri
 
 std::unique_ptr<coupling::OneWaySimulation> make_simulation(
     const scene::Scene& sc, const std::vector<coupling::StoneInit>& stones) {
-  return std::make_unique<coupling::OneWaySimulation>(
+  auto sim = std::make_unique<coupling::OneWaySimulation>(
       scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
       scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
+  // Turbulent dispersion of the one-way tier (/current/turbulence); the two-way grid resolves
+  // its own flow.
+  if (auto p = scene::make_flow_perturbation(sc, stones); p && !sim->two_way())
+    sim->add_flow_perturbation(std::move(p));
+  return sim;
 }
 
 coupling::FidelityChoice fidelity_of(const scene::Scene& sc,

@@ -11,7 +11,10 @@ namespace riprap::coupling {
 OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones,
                                    RunControls controls, ContactSetup contacts,
                                    const TwoWaySetup& two_way)
-    : model_(std::move(model)), controls_(controls) {
+    : model_(std::move(model)),
+      load_params_(load_params(model_)),
+      flow_(std::make_shared<PrescribedFlow>(model_)),
+      controls_(controls) {
   p_.reserve(stones.size());
   tracks_.resize(stones.size());
   w_s_.resize(stones.size());
@@ -52,6 +55,10 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
   record_frame();
 }
 
+void OneWaySimulation::add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
+  flow_ = std::make_shared<PerturbedFlow>(std::move(flow_), std::move(perturbation));
+}
+
 std::int64_t OneWaySimulation::steps() const {
   if (contacts()) return totals_.particle_steps;
   std::int64_t n = 0;
@@ -71,31 +78,23 @@ bool OneWaySimulation::all_settled() const {
 
 void OneWaySimulation::advance_frame() {
   if (finished_) return;
-  // One-way with contacts runs on the outer-step grid (contact_run.cpp); two-way steps the
-  // coupled loop to the frame end (two_way_run.cpp); point particles step stone by stone.
-  if (contacts() && !two_way_) {
-    advance_frame_with_contacts();
+  // The DEM paths (one-way with contacts, two-way) run on a fixed outer-step grid whatever the
+  // output cadence (contact_run.cpp); point particles step stone by stone.
+  if (contacts()) {
+    advance_frame_on_grid();
     return;
   }
   double t1 = t_ + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
-  if (two_way_) {
-    advance_two_way(t1);
-  } else {
-    advance_point_particles(t1);
-  }
+  advance_point_particles(t1);
   t_ = t1;
   if (controls_.auto_end && all_settled()) {
-    // Point particles end at the last event rather than at the frame boundary after it (with
-    // contacts, advance_frame_with_contacts judges rest at every outer step; two-way at frame
-    // ends).
-    if (!two_way_) {
-      double t_last = frames_.back().time;
-      for (const auto& tr : tracks_) {
-        t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
-      }
-      t_ = t_last;
+    // Point particles end at the last event rather than at the frame boundary after it.
+    double t_last = frames_.back().time;
+    for (const auto& tr : tracks_) {
+      t_last = std::max(t_last, tr.status == StoneStatus::landed ? tr.rest_time : tr.exit_time);
     }
+    t_ = t_last;
     finished_ = true;
   } else if (!controls_.auto_end && t_ >= controls_.end_time) {
     finished_ = true;
@@ -141,7 +140,8 @@ void OneWaySimulation::advance_point_particles(double t1) {
     const auto i = static_cast<std::size_t>(k);
     try {
       const StoneBody body{2.0 * p_.radius[i], p_.mass[i]};
-      advance_stone(model_, body, p_.id[i], t_, t1, p_.x[i], p_.v[i], tracks_[i]);
+      advance_stone(model_, *flow_, load_params_, i, body, p_.id[i], t_, t1, p_.x[i], p_.v[i],
+                    tracks_[i]);
       p_.active[i] = tracks_[i].status == StoneStatus::moving ? 1 : 0;
     } catch (...) {
 #pragma omp critical(riprap_one_way_error)
@@ -166,10 +166,15 @@ void OneWaySimulation::record_frame() {
     const StoneTrack& tr = tracks_[i];
     f.status.push_back(tr.status);
     const bool in_water = tr.status != StoneStatus::pending && tr.submerged;
-    f.fluid_force.push_back(in_water ? fluid_force(model_, {2.0 * p_.radius[i], p_.mass[i]},
-                                                   tr.status == StoneStatus::moving, p_.x[i],
-                                                   p_.v[i], t_, contacts() && near_bed(i))
-                                     : Vec3::Zero());
+    if (!in_water) {
+      f.fluid_force.push_back(Vec3::Zero());
+      continue;
+    }
+    FlowSample w = flow_->sample(i, p_.x[i], t_);
+    w.water = true;  // the track's surface event decides (a point particle's entry is on it)
+    const bool free = tr.status == StoneStatus::moving && !(contacts() && near_bed(i));
+    f.fluid_force.push_back(
+        water_force(load_params_, 2.0 * p_.radius[i], p_.mass[i], w, p_.v[i], free));
   }
   f.contact_force = contacts() ? dem_state_.force : std::vector<Vec3>(tracks_.size(), Vec3::Zero());
   if (two_way_) {  // the grid's force on the stones, and the flow at this frame's time
@@ -216,7 +221,7 @@ void restore(ArchiveReader& ar, Frame& f) {
   ar.get(f.status);
 }
 
-// Layout 2: + outer steps, contact particle-steps, contact mode and sleep counts.
+// ContactTotals layout 2: + outer steps, contact particle-steps, contact mode and sleep counts.
 void save(ArchiveWriter& ar, const ContactTotals& c) {
   ar.begin("coupling::ContactTotals", 2);
   ar.put(c.contact_substeps);
@@ -256,9 +261,10 @@ void restore(ArchiveReader& ar, ContactTotals& c) {
 // scene; everything the loop changes is here. Hook for the fluid grid solver: when it joins the
 // loop, its fields (velocity, pressure, fluid fraction, exchange terms, old time levels of PISO)
 // are saved here, after the DEM state, with their own save()/restore() next to the fluid state
-// struct, and the layout version below goes up.
+// struct, and the layout version below goes up. Layout 2: + the flow source's state and the
+// two-way coupler's (TwoWayCoupler::save_state, with the grid solver's fields).
 void OneWaySimulation::save_state(ArchiveWriter& ar) const {
-  ar.begin("coupling::OneWaySimulation", 1);
+  ar.begin("coupling::OneWaySimulation", 2);
   ar.put(static_cast<std::uint64_t>(frames_.size()));
   dem::save(ar, p_);
   ar.put_structs("coupling::StoneTrack", kStoneTrackLayout, tracks_);
@@ -276,12 +282,15 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
     ar.put(rest_speed_);
     save(ar, totals_);
   }
+  ar.begin("coupling::FlowSource", 1);  // the flow source's own state (perturbations)
+  flow_->save(ar);
+  ar.put(two_way_ != nullptr);
+  if (two_way_) two_way_->save_state(ar);  // solver fields, exchange, audit, totals, clock
 }
 
-void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
-  if (two_way_)  // the solver's fields are not in the checkpoint yet (two_way.hpp)
-    throw CheckpointError("checkpoint: resuming a two-way coupled run is not available yet");
-  ar.begin("coupling::OneWaySimulation", 1);
+void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames,
+                                     std::vector<fluid::FlowSnapshot> flows) {
+  ar.begin("coupling::OneWaySimulation", 2);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");
   const std::vector<std::int64_t> ids = p_.id;
@@ -304,6 +313,19 @@ void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frame
     ar.get(join_v_);
     ar.get(rest_speed_);
     restore(ar, totals_);
+  }
+  ar.begin("coupling::FlowSource", 1);
+  flow_->restore(ar);
+  if (ar.get<bool>() != (two_way_ != nullptr))
+    throw CheckpointError(
+        "checkpoint: fluid coupling (one-way / two-way) differs from the scene's");
+  if (two_way_) {
+    if (flows.size() != frames.size())
+      throw CheckpointError("checkpoint: a two-way run needs a flow snapshot with every frame (" +
+                            std::to_string(flows.size()) + " for " + std::to_string(frames.size()) +
+                            " frames)");
+    two_way_->restore_state(ar);
+    two_way_->restore_flow_frames(std::move(flows));
   }
   if (tracks_.size() != p_.size() || w_s_.size() != p_.size())
     throw CheckpointError("checkpoint corrupt: per-stone arrays of different lengths");

@@ -10,8 +10,10 @@
 #include "common/vec3.hpp"
 #include "coupling/drag_laws.hpp"
 #include "coupling/fidelity.hpp"
+#include "coupling/flow_source.hpp"
 #include "coupling/one_way.hpp"
 #include "coupling/simulation.hpp"
+#include "coupling/turbulence/statistics.hpp"
 #include "dem/dem_model.hpp"
 #include "fluid/current.hpp"
 #include "scene/bed.hpp"
@@ -154,6 +156,17 @@ struct CampaignSpec {
   bool enabled() const { return !throws.empty(); }
 };
 
+/// /uncertainty: what a Monte Carlo ensemble perturbs (riprap montecarlo; one run ignores it).
+/// Each member m gets a derived seed (so a sampled gradation, the release order and packing and
+/// the turbulence are drawn anew) and normal perturbations of the given standard deviations.
+struct UncertaintySpec {
+  int members = 16;                    ///< default ensemble size
+  double position_error = 0.0;         ///< std of each horizontal release coordinate [m]
+  double heading_error_deg = 0.0;      ///< std of the vessel heading (side_dump, barge) [deg]
+  double current_speed = 0.0;          ///< std of the depth-mean current speed [m/s]
+  double current_direction_deg = 0.0;  ///< std of the current direction [deg]
+};
+
 struct Scene {
   std::string name = "riprap scene";
   std::string description;
@@ -164,6 +177,8 @@ struct Scene {
   /// /current/bed_layer: "log" (true, default): stones on the bed or the deposit in a uniform
   /// current feel the rough-bed log law of the same depth mean (coupling::near_bed_velocity).
   bool bed_layer = true;
+  /// /current/turbulence: stochastic dispersion of the one-way tier (none by default).
+  coupling::turbulence::TurbulenceSpec turbulence;
   coupling::Box2 domain;
   double bed_slope_deg = 0.0;  ///< kept for readers of the old field; see bed
   BedSpec bed;
@@ -176,6 +191,7 @@ struct Scene {
   OutputSpec output;
   DesignSpec design;
   CampaignSpec campaign;
+  UncertaintySpec uncertainty;
   std::filesystem::path base_dir;  ///< folder of the scene file: relative paths start there
   std::string resolved_json;       ///< the scene as run (overrides applied, comments stripped)
 };
@@ -233,5 +249,10 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
 /// The contact setup of the run loop: disabled for "contact": {"model": "none"}, and for "auto"
 /// when the scene has fewer than two stones (stone_count: the stones make_stones gave).
 coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_count);
+/// The turbulent dispersion of /current/turbulence for these stones (coupling/turbulence/
+/// dispersion.hpp), to install with OneWaySimulation::add_flow_perturbation; null for "none"
+/// and dry runs.
+std::shared_ptr<coupling::FlowPerturbation> make_flow_perturbation(
+    const Scene& s, const std::vector<coupling::StoneInit>& stones);
 
 }  // namespace riprap::scene

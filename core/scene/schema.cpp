@@ -52,6 +52,12 @@ const Probe kProbes[] = {
       "counts": [2, 2], "heading_deg": 0, "load_mass": 1500, "interval": "auto"}})"},
     {"point", R"({"campaign": {"pattern": "buoy", "buoy": [2, 0], "radius": 1, "throws": 3}})"},
     {"point", R"({"campaign": {"pattern": "list", "points": [[0, 0], [2, 0]]}})"},
+    {"point", R"({"current": {"turbulence": {"model": "nezu_nakagawa",
+      "coefficients": [2.30, 1.63, 1.27], "friction_velocity": 0.1, "time_step": 0.01}}})"},
+    {"point", R"({"current": {"turbulence": {"model": "homogeneous", "sigma": [0.1, 0.1, 0.1],
+      "lagrangian_time": 2.0, "eulerian_length": 1.0}}})"},
+    {"point", R"({"uncertainty": {"members": 16, "position_error": 1.0, "heading_error_deg": 2.0,
+      "current_speed": 0.1, "current_direction_deg": 3.0}})"},
 };
 
 struct Node {
