@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -133,6 +135,98 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
   return fid;
 }
 
+/// Mean landing point and settling time per size class of the stones that reached the bed (the
+/// settling time of summary.json: landing minus water entry).
+struct ClassLanding {
+  std::vector<Vec3> point;
+  std::vector<double> settling;
+  std::vector<std::size_t> n;
+};
+
+ClassLanding class_landing(const coupling::OneWaySimulation& sim) {
+  ClassLanding c;
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const coupling::StoneTrack& tr = sim.tracks()[i];
+    if (!tr.reached_bed || !tr.entered) continue;
+    const auto k = static_cast<std::size_t>(p.cls[i]);
+    if (k >= c.n.size()) {
+      c.point.resize(k + 1, Vec3::Zero());
+      c.settling.resize(k + 1, 0.0);
+      c.n.resize(k + 1, 0);
+    }
+    c.point[k] += tr.landing_point;
+    c.settling[k] += tr.landing_time - tr.entry_time;
+    ++c.n[k];
+  }
+  for (std::size_t k = 0; k < c.n.size(); ++k)
+    if (c.n[k] > 0) {
+      c.point[k] /= static_cast<double>(c.n[k]);
+      c.settling[k] /= static_cast<double>(c.n[k]);
+    }
+  return c;
+}
+
+/// A two-way run's one-way companion (issue 12): the same scene and stones with
+/// fluid.coupling = one_way, run to its end; per class the shift of the mean landing point and
+/// of the mean settling time, two-way minus one-way (summary.json "landing_shift"). `sentence`
+/// gets the range for the fidelity line of the report.
+io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::OneWaySimulation& two,
+                              std::string& sentence) {
+  scene::Scene one_sc = sc;
+  one_sc.fluid.coupling = coupling::CouplingRequest::one_way;
+  const auto stones = scene::make_stones(one_sc);
+  const auto one = make_simulation(one_sc, stones);
+  const double t0 = wall_seconds();
+  while (!one->finished()) one->advance_frame();
+  const ClassLanding a = class_landing(two), b = class_landing(*one);
+  io::OrderedJson classes = io::OrderedJson::array();
+  double lo = 1e300, hi = -1e300, slo = 1e300, shi = -1e300;
+  for (std::size_t k = 0; k < std::max(a.n.size(), b.n.size()); ++k) {
+    const bool ha = k < a.n.size() && a.n[k] > 0, hb = k < b.n.size() && b.n[k] > 0;
+    io::OrderedJson c;
+    c["class"] = k;
+    c["landed_two_way"] = ha ? a.n[k] : 0;
+    c["landed_one_way"] = hb ? b.n[k] : 0;
+    const auto xy = [](const Vec3& v) { return io::OrderedJson::array({v.x(), v.y()}); };
+    c["mean_landing_point_two_way"] = ha ? xy(a.point[k]) : io::OrderedJson(nullptr);
+    c["mean_landing_point_one_way"] = hb ? xy(b.point[k]) : io::OrderedJson(nullptr);
+    c["mean_settling_time_two_way"] = ha ? io::OrderedJson(a.settling[k]) : nullptr;
+    c["mean_settling_time_one_way"] = hb ? io::OrderedJson(b.settling[k]) : nullptr;
+    if (ha && hb) {
+      const Vec3 d = a.point[k] - b.point[k];
+      const double dist = std::hypot(d.x(), d.y()), ds = a.settling[k] - b.settling[k];
+      c["landing_shift"] = xy(d);
+      c["landing_shift_m"] = dist;
+      c["settling_time_shift"] = ds;
+      lo = std::min(lo, dist);
+      hi = std::max(hi, dist);
+      slo = std::min(slo, ds);
+      shi = std::max(shi, ds);
+    } else {
+      c["landing_shift"] = nullptr;
+      c["landing_shift_m"] = nullptr;
+      c["settling_time_shift"] = nullptr;
+    }
+    classes.push_back(std::move(c));
+  }
+  if (hi >= lo)
+    sentence = fmt::format(
+        "; against its one-way companion (the same stones in the prescribed current) the mean "
+        "landing point of a class moves by {:.2f}-{:.2f} m and its mean settling time by "
+        "{:+.2f} to {:+.2f} s (summary.json landing_shift)",
+        lo, hi, slo, shi);
+  io::OrderedJson j;
+  j["against"] = "one_way";
+  j["description"] =
+      "per size class: mean landing point (x, y) [m] and mean settling time (landing minus water "
+      "entry) [s] of the stones that reached the bed, this two-way run and a one-way run of the "
+      "same scene; shifts are two-way minus one-way";
+  j["one_way_wall_time_s"] = wall_seconds() - t0;
+  j["classes"] = std::move(classes);
+  return j;
+}
+
 /// One run segment: from the start, or from a restored checkpoint, to the end.
 struct Segment {
   const scene::Scene& sc;
@@ -150,10 +244,17 @@ template <class TotalNow>
 void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
                    const TotalNow& total_now) {
   facts.warnings = run_warnings(g.sim, g.fid);
+  io::OrderedJson shift;  // two-way: the landing shift per class against one-way
+  if (g.sim.two_way()) {
+    std::string sentence;
+    shift = landing_shift(g.sc, g.sim, sentence);
+    facts.fidelity.reason += sentence;
+  }
   // The report shows only the simulation's wall time, known here; summary.json is written
   // once, last, with the output time that includes the report.
   const double t_out = wall_seconds();
   io::OrderedJson summary = io::make_summary(g.sc, g.sim, facts);
+  if (!shift.is_null()) summary["landing_shift"] = std::move(shift);
   // A report that cannot be drawn must not cost the run: summary.json is still written, and
   // the run ends as failed with the reason (rebuild it later with `riprap report DIR`).
   std::string report_error;
@@ -347,7 +448,7 @@ int resume_command(const ResumeOptions& o) {
   const auto stones = scene::make_stones(sc);
   const auto sim = make_simulation(sc, stones);
   ArchiveReader ar(ck.state);
-  sim->restore_state(ar, std::move(ck.frames));
+  sim->restore_state(ar, std::move(ck.frames), std::move(ck.flow));  // flow: two-way only
   if (!ar.at_end()) throw CheckpointError(ck.file.string() + ": state longer than expected");
   for (const auto& r : ck.rejected) std::fprintf(stderr, "riprap: skipped %s\n", r.c_str());
   if (!o.quiet)
