@@ -213,8 +213,8 @@ io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::OneWaySimu
   if (hi >= lo)
     sentence = fmt::format(
         "; against its one-way companion (the same stones in the prescribed current) the mean "
-        "landing point of a class moves by {:.2f}-{:.2f} m and its mean settling time by "
-        "{:+.2f} to {:+.2f} s (summary.json landing_shift)",
+        "landing point of a class moves by {:.3g}-{:.3g} m and its mean settling time by "
+        "{:+.3g} to {:+.3g} s (summary.json landing_shift)",
         lo, hi, slo, shi);
   io::OrderedJson j;
   j["against"] = "one_way";
