@@ -121,8 +121,6 @@ std::vector<Rung> default_ladder(const SceneFacts& f) {
       l.push_back(rung(fmt::format("outer-{}", o), "contacts", outer, g(o) + " s",
                        {"time.outer_step=" + g(o)}, ref));
     }
-    l.push_back(rung("sleep-off", "contacts", "sleeping of resting stones (contact.sleep)", "off",
-                     {"contact.sleep=false"}, ref));
   }
   const std::string cadence = "output cadence (output.frames_per_second)";
   for (int fps : {5, 100}) {
@@ -139,6 +137,10 @@ std::vector<Rung> default_ladder(const SceneFacts& f) {
     p.note = f.contacts ? "no collisions: error includes the missing contact physics" : "";
     if (!f.contacts && r == 0.01) p.reference.clear();
     l.push_back(p);
+  }
+  if (f.contacts) {  // the slowest contact rung last (about 10 x auto on the paper sample)
+    l.push_back(rung("sleep-off", "contacts", "sleeping of resting stones (contact.sleep)", "off",
+                     {"contact.sleep=false"}, ref));
   }
   if (f.two_way && f.cell_size_auto > 0.0) {
     const std::string tw = "two-way";

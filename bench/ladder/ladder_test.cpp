@@ -177,6 +177,9 @@ TEST(Ladder, ProgramRunsATinySceneAndWritesThePage) {
     }
   }
   EXPECT_FALSE(by["auto"]["failed"].get<bool>());
+  // Auto earns its name on this scene: within the stated target of the finest setting, and
+  // summary.json says which settings were automatic and against which target.
+  EXPECT_TRUE(by["auto"]["error"]["within_target"].get<bool>()) << by["auto"]["error"];
   EXPECT_FALSE(by["reference"]["failed"].get<bool>());
   // Output cadence: the same stones land in the same places as with the scene's own cadence.
   const Json a = Json::parse(read(out / "rungs" / "auto" / "summary.json"));
@@ -186,6 +189,17 @@ TEST(Ladder, ProgramRunsATinySceneAndWritesThePage) {
     EXPECT_EQ(compare(c, a).wasserstein_rel, 0.0) << f;
     EXPECT_EQ(c["stones"], a["stones"]) << f;
   }
+  const Json& au = a["run"]["time_stepping"]["auto"];
+  EXPECT_EQ(au["target"]["drift"].get<double>(), kTargetDrift);
+  bool dem_step_auto = false;
+  for (const auto& e : au["settings"])
+    if (e["key"] == "/time/dem_step") dem_step_auto = e["automatic"].get<bool>();
+  EXPECT_TRUE(dem_step_auto);
+  const Json ref = Json::parse(read(out / "rungs" / "reference" / "summary.json"));
+  for (const auto& e : ref["run"]["time_stepping"]["auto"]["settings"])
+    if (e["key"] == "/time/dem_step") {
+      EXPECT_FALSE(e["automatic"].get<bool>());
+    }
   // A second invocation runs nothing: every rung is cached.
   const std::string again = std::string(RIPRAP_BENCH_LADDER) + " " + scene + " --out " +
                             out.string() + " > " + (out.string() + ".log2") + " 2>&1";

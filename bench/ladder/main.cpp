@@ -293,21 +293,18 @@ int main(int argc, char** argv) {
         return 2;
       }
       if (only.empty() && !all && o.budget <= 0.0 && todo.size() > 1) todo.resize(1);
-      // --budget: more rungs while the time left is at least twice the longest so far; the
-      // first rung gets --max-seconds, later ones at most the time left.
+      // --budget: more rungs while at least 30 s are left; the first rung gets --max-seconds,
+      // later ones at most the time left (a rung cut by the budget is not cached: the next
+      // invocation starts with it).
       const auto t0 = std::chrono::steady_clock::now();
-      double longest = 0.0;
       for (std::size_t k = 0; k < todo.size(); ++k) {
         const double used =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double left = o.budget - used;
-        if (o.budget > 0.0 && k > 0 && left < 2.0 * longest) break;
+        if (o.budget > 0.0 && k > 0 && left < 30.0) break;
         double limit = o.max_seconds;
         if (o.budget > 0.0 && k > 0) limit = limit > 0.0 ? std::min(limit, left) : left;
-        const auto r0 = std::chrono::steady_clock::now();
         if (!run_rung(o, *todo[k], limit, o.budget > 0.0 && k > 0)) break;
-        longest = std::max(
-            longest, std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
       }
       if (todo.empty()) std::cout << "bench_ladder: every rung is cached\n";
     }

@@ -1,6 +1,6 @@
 # I/O: summary.json and its spreadsheet copies (stones.csv, classes.csv); VTK, HDF5 and checkpoints with the outputs work. Reads state, never
 # mutates it.
-add_library(riprap_io STATIC summary.cpp checkpoint.cpp tables.cpp)
+add_library(riprap_io STATIC summary.cpp auto_settings.cpp checkpoint.cpp tables.cpp)
 target_link_libraries(riprap_io PUBLIC riprap_scene riprap_analysis nlohmann_json::nlohmann_json PRIVATE riprap_warnings)
 
 # The VTK time series and results.h5 (docs/outputs.md). A library of its own so that binaries

@@ -1,5 +1,7 @@
 #include "io/summary.hpp"
 
+#include "io/auto_settings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -424,6 +426,8 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
                             {"relaxation_fraction", sc.time.relaxation_fraction},
                             {"max_step", sc.time.max_step}};
   }
+  // Which DEM and time settings were automatic, and why (io/auto_settings.hpp).
+  run["time_stepping"]["auto"] = auto_settings_json(sc, sim.contacts());
   {
     const coupling::DragClamps& dc = *sim.model().drag_clamps;
     run["drag_clamps"] = {
