@@ -50,6 +50,12 @@ set(RIPRAP_VTK_RENDER_MODULES VTK::CommonCore VTK::CommonDataModel VTK::Renderin
 add_library(riprap_warnings INTERFACE)
 target_compile_options(riprap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion -Werror)
+if(RIPRAP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s <regex>
+  # (std::function in _StateT; GCC bug 105562, a false positive of the instrumented code), so
+  # the sanitizer build of core/io would not compile. Only that warning, only in that build.
+  target_compile_options(riprap_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(render)
