@@ -253,7 +253,7 @@ TEST(ContactCli, StoneOnTheBedRollsOnlyAboveTheRollingResistanceThreshold) {
   EXPECT_GT(uniform, 0.3);
 }
 
-/// Ganser (1993) C_D at sphericity psi (isometric particles; the form ORACLES' sources give).
+/// Ganser (1993) C_D at sphericity psi (isometric particles, Ganser 1993 eqs. 18-19).
 double ganser_cd(double re, double psi) {
   const double k1 = 3.0 / (1.0 + 2.0 / std::sqrt(psi));
   const double k2 = std::pow(10.0, 1.8148 * std::pow(-std::log10(psi), 0.5743));
