@@ -36,6 +36,8 @@ std::string layer_title(const analysis::Placement& p, double thickness, std::siz
 
 void campaign_figures(const RunData& r, const std::filesystem::path& folder, const FigureOptions& o,
                       std::vector<Figure>& out) {
+  // A run read without its summary (or one without a campaign) has no throws to draw.
+  if (!r.summary.is_object() || !r.summary.contains("run")) return;
   const auto& run = r.summary["run"];
   if (!run.contains("campaign") || r.design_area.size() < 3) return;
   const auto& c = run["campaign"];

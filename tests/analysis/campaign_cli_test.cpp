@@ -3,7 +3,6 @@
 // stone per throw); the suggested next throw, appended to the campaign and run, raises the
 // coverage of the design area; bad campaigns exit 2 naming the key.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,25 +15,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "shell.hpp"
+
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(RIPRAP_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = p ? pclose(p) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Result = riprap::test::CommandResult;
+using riprap::test::sh;
 
 Json read_json(const fs::path& p, bool comments = false) {
   std::ifstream in(p);
@@ -154,11 +143,16 @@ TEST(Campaign, SuggestedNextThrowRaisesCoverage) {
   const Json run2 = read_json(d / "run" / "summary.json");
   const Json& c2 = run2["run"]["campaign"];
   ASSERT_EQ(c2["throws"].size(), 11u);
-  // The first ten throws are the same run (seeded per throw) ...
-  EXPECT_DOUBLE_EQ(c2["throws"][9]["layer"]["coverage"].get<double>(), before);
-  // ... and the eleventh raises the coverage.
+  // The eleventh throw raises the coverage: over the ten-throw campaign and over the same run's
+  // layer just before it opened. (The first ten throws are not bit for bit the ten-throw run's:
+  // the DEM's skin and cell size follow the largest stone of the whole run, released or not,
+  // so a larger stone in the new throw changes the earlier throws at round-off, and a pile
+  // amplifies that. docs/planning.md, "Campaigns".)
+  const double before_same_run = c2["throws"][9]["layer"]["coverage"].get<double>();
   const double after = c2["final"]["coverage"].get<double>();
   EXPECT_GT(after, before + 0.05) << "before " << before << ", after " << after;
+  EXPECT_GT(after, before_same_run + 0.05)
+      << "before (same run) " << before_same_run << ", after " << after;
 }
 
 TEST(Campaign, BadCampaignsExit2NamingTheKey) {

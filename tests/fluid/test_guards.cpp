@@ -138,7 +138,10 @@ TEST(FluidGuards, BadFluidFractionNamesTheCell) {
 
 TEST(FluidGuards, InputErrorsGivePointers) {
   FluidSpec s = small_channel();
-  s.boundary.face[3] = FaceBc{BcType::inlet};
+  s.boundary.face[5] = FaceBc{BcType::inlet};  // the surface: inflow only through side faces
+  EXPECT_THROW(FluidSolver{s}, InputError);
+  s = small_channel();
+  s.boundary.face[4] = FaceBc{BcType::outlet};  // the bed
   EXPECT_THROW(FluidSolver{s}, InputError);
   s = small_channel();
   s.boundary.face[4] = FaceBc{BcType::wall_function};
