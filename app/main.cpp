@@ -103,8 +103,7 @@ int main(int argc, char** argv) {
       "sweep",
       "Run the Cartesian product of --vary key=v1,v2,... in parallel: DIR/runs/NNNN "
       "plus sweep.json/.html (settling time and drift against the first key)");
-  for (auto [cmd, e] :
-       {std::pair{mc_cmd, &mc.ensemble}, std::pair{sweep_cmd, &sweep.ensemble}}) {
+  for (auto [cmd, e] : {std::pair{mc_cmd, &mc.ensemble}, std::pair{sweep_cmd, &sweep.ensemble}}) {
     cmd->add_option("scene", e->scene, "Scene file")->required()->check(CLI::ExistingFile);
     cmd->add_option("--out,-o", e->out, "Output folder (created)")->required();
     cmd->add_option("--set", e->overrides, "Override one key for every run (repeatable)");

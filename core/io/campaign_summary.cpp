@@ -9,26 +9,13 @@
 
 #include "analysis/campaign.hpp"
 #include "analysis/placement.hpp"
+#include "io/placement_json.hpp"
 
 namespace riprap::io {
 
 namespace {
 
 using OJ = nlohmann::ordered_json;
-
-OJ pt(const analysis::Point2& p) {
-  return OJ::array({p[0], p[1]});
-}
-
-analysis::PlacementSpec spec_of(const scene::Scene& sc) {
-  analysis::PlacementSpec spec;
-  spec.area = sc.design.area;
-  spec.thickness = sc.design.thickness;
-  spec.porosity = sc.design.porosity;
-  spec.cell_size = sc.design.map_cell_size;
-  spec.current_direction_deg = sc.current.direction_deg;
-  return spec;
-}
 
 // Positions, velocities and statuses of every stone at one time.
 struct State {
@@ -43,7 +30,7 @@ OJ deficit_json(const std::optional<analysis::Deficit>& d) {
   return {{"area", d->area},
           {"cells", d->cells},
           {"bulk_volume", d->bulk_volume},
-          {"centre", pt(d->centre)}};
+          {"centre", point_json(d->centre)}};
 }
 
 OJ layer_json(const analysis::Placement& p, const analysis::PlacementSpec& spec) {
@@ -57,7 +44,7 @@ OJ layer_json(const analysis::Placement& p, const analysis::PlacementSpec& spec)
       {"rock_volume_wasted", p.rock_volume_wasted},
       {"excess_bulk_volume_inside", t > 0.0 ? OJ(analysis::excess_volume(p.map, t)) : OJ(nullptr)},
       {"largest_thin_patch",
-       p.thin_patch ? OJ{{"area", p.thin_patch->area}, {"centre", pt(p.thin_patch->centre)}}
+       p.thin_patch ? OJ{{"area", p.thin_patch->area}, {"centre", point_json(p.thin_patch->centre)}}
                     : OJ(nullptr)},
       {"largest_deficit", deficit_json(analysis::largest_deficit(p.map, t))}};
 }
@@ -68,7 +55,7 @@ OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) 
   const scene::CampaignPlan plan = scene::campaign_plan(sc);
   const auto& p = sim.particles();
   const auto& frames = sim.frames();
-  const analysis::PlacementSpec spec = spec_of(sc);
+  const analysis::PlacementSpec spec = placement_spec(sc);
   const bool design = spec.area.size() >= 3;
   // Rest speed of SPEC.md: 1 % of the still-water settling speed (dry: of sqrt(g d)).
   const auto rest_speed = [&](std::size_t i) {
@@ -144,7 +131,7 @@ OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) 
     j["at_rest_before_next"] = at_rest;
     if (m_rest > 0.0) {
       const analysis::Point2 c{cx / m_rest, cy / m_rest};
-      j["resting_centroid"] = pt(c);
+      j["resting_centroid"] = point_json(c);
       j["offset"] = {c[0] - th.x, c[1] - th.y};
       offset_moment[0] += m_rest * (c[0] - th.x);
       offset_moment[1] += m_rest * (c[1] - th.y);
@@ -199,7 +186,7 @@ OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) 
   out["wasted"] = {
       {"mass_outside", outside_m},
       {"centroid_outside",
-       outside_m > 0.0 ? pt({outside_x / outside_m, outside_y / outside_m}) : OJ(nullptr)},
+       outside_m > 0.0 ? point_json({outside_x / outside_m, outside_y / outside_m}) : OJ(nullptr)},
       {"excess_bulk_volume_inside", spec.thickness > 0.0
                                         ? OJ(analysis::excess_volume(last->map, spec.thickness))
                                         : OJ(nullptr)}};
@@ -219,10 +206,10 @@ OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) 
   OJ n;
   const bool inside_domain = next->release[0] >= sc.domain.x0 && next->release[0] <= sc.domain.x1 &&
                              next->release[1] >= sc.domain.y0 && next->release[1] <= sc.domain.y1;
-  n["release"] = pt(next->release);
+  n["release"] = point_json(next->release);
   n["release_inside_domain"] = inside_domain;
-  n["target"] = pt(next->deficit.centre);
-  n["offset"] = pt(next->offset);
+  n["target"] = point_json(next->deficit.centre);
+  n["offset"] = point_json(next->offset);
   n["load_mass"] = barge ? OJ(next->load_mass) : OJ(nullptr);
   n["deficit_mass"] = next->deficit_mass;
   n["capped_at_hold"] = barge && next->capped;

@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "common/stats.hpp"
 #include "io/campaign_summary.hpp"
+#include "io/placement_json.hpp"
 #include "scene/gradation_report.hpp"
 
 namespace riprap::io {
@@ -149,20 +150,6 @@ OrderedJson design_json(const scene::Scene& sc, const coupling::OneWaySimulation
           {"mass_share_inside", m_all > 0.0 ? m_inside / m_all : 0.0},
           {"rest_inside", rest_inside},
           {"rest_mass_share_inside", m_all > 0.0 ? m_rest / m_all : 0.0}};
-}
-
-OrderedJson point_json(const analysis::Point2& p) {
-  return OrderedJson::array({p[0], p[1]});
-}
-
-analysis::PlacementSpec placement_spec(const scene::Scene& sc) {
-  analysis::PlacementSpec spec;
-  spec.area = sc.design.area;
-  spec.thickness = sc.design.thickness;
-  spec.porosity = sc.design.porosity;
-  spec.cell_size = sc.design.map_cell_size;
-  spec.current_direction_deg = sc.current.direction_deg;
-  return spec;
 }
 
 // Placement quality against the design (analysis/placement.hpp): accurate, sufficient, uniform.

@@ -129,12 +129,12 @@ namespace {
 
 // Gidaspow (1994, drag_laws.hpp): Ergun's branch below eps = 0.8, so the grid's pressure drop
 // across the fixed bed is Ergun's (Ergun 1952; as in CFDEMcoupling's ErgunTestMPI tutorial,
-// CFD/octave/totalPressureDrop.m) at every U below minimum fluidisation (U_mf = 0.01454 m/s for these stones).
-// Measured as the gradient over the middle half of the bed (layers 4 to 12 of 16), away from its
-// two ends, which the kernel smears over ~2 sigma and the centre mapping's face averaging of
-// alpha_f shifts by half a cell: the oracle is the bed's intrinsic resistance, dp / L. Both
-// mappings; the stones' own eps is also checked against the lattice's (else a wrong bed could give
-// a right gradient).
+// CFD/octave/totalPressureDrop.m) at every U below minimum fluidisation (U_mf = 0.01454 m/s for
+// these stones). Measured as the gradient over the middle half of the bed (layers 4 to 12 of 16),
+// away from its two ends, which the kernel smears over ~2 sigma and the centre mapping's face
+// averaging of alpha_f shifts by half a cell: the oracle is the bed's intrinsic resistance, dp / L.
+// Both mappings; the stones' own eps is also checked against the lattice's (else a wrong bed could
+// give a right gradient).
 TEST(TwoWayPackedBed, GidaspowGivesErgunBelowMinimumFluidisation) {
   const double eps = 0.451335;
   std::printf("gidaspow map     U [m/s]  eps_mid  grad grid/Ergun\n");
