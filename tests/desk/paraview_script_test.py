@@ -1,21 +1,28 @@
 """DIR/paraview.py (docs/outputs.md) rendered by a real ParaView: pvbatch runs the script a
-run wrote (under xvfb-run: Debian's ParaView draws through X only) with --png. The image must
+run wrote (under a private Xvfb: Debian's ParaView draws through X only) with --png. The image must
 not be blank: the stones' class colours (the script's categorical palette) appear in the view,
 away from the legend. Then a hand-made flow series (vtk/flow.pvd, two .vti frames with cell
 data velocity, pressure, fluid_fraction, solid_velocity, as the two-way runs write it) is added
 and the script must show its slice: many more coloured pixels than without it.
-Needs pvbatch and xvfb-run (scripts/setup-paraview); skipped, loudly, without them.
+Needs pvbatch and Xvfb (scripts/setup-paraview); skipped, loudly, without them.
+The X server runs with -noreset: an X server resets when its last client disconnects, and
+pvbatch closes a first connection (its OpenGL capability probe) and opens the next one at once;
+under load the second one lands in the reset and pvbatch aborts with "bad X server connection"
+(seen with `xvfb-run -a`, which does not pass -noreset). -displayfd lets the server itself pick a
+free display and say which, instead of guessing one before it starts.
 usage: paraview_script_test.py RIPRAP PARAVIEW_CACHE
 """
 import os
+import select
 import shutil
+import subprocess
 import sys
 
 from desk_util import Scratch, check, init_run, must
 
 riprap, cache = sys.argv[1], sys.argv[2]
-if not shutil.which("pvbatch") or not shutil.which("xvfb-run"):
-    print("\n*** paraview.py test SKIPPED: pvbatch or xvfb-run not found; run "
+if not shutil.which("pvbatch") or not shutil.which("Xvfb"):
+    print("\n*** paraview.py test SKIPPED: pvbatch or Xvfb not found; run "
           "scripts/setup-paraview ***\n")
     sys.exit(77)  # ctest SKIP_RETURN_CODE
 env = dict(os.environ)
@@ -60,9 +67,35 @@ def coloured(a):
     return int((body.max(axis=2) - body.min(axis=2) > 60).sum())
 
 
+def under_xvfb(args):
+    """Runs args (must) with DISPLAY on an Xvfb of its own; the server writes the display
+    number it took to the pipe given by -displayfd once it accepts connections."""
+    rd, wr = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(wr), "-screen", "0", "1600x1200x24",
+                               "-nolisten", "tcp", "-noreset"], pass_fds=(wr,), stdout=subprocess.DEVNULL,
+                              stderr=subprocess.PIPE)
+    os.close(wr)
+    try:
+        number = b""
+        while not number.endswith(b"\n"):
+            ready, _, _ = select.select([rd], [], [], 30.0)
+            chunk = os.read(rd, 16) if ready else b""
+            if not chunk:
+                server.kill()
+                check(False, "Xvfb gave no display number within 30 s: %s"
+                      % server.communicate()[1].decode(errors="replace"))
+            number += chunk
+        must(args, env=dict(env, DISPLAY=":" + number.decode().strip()))
+    finally:
+        os.close(rd)
+        if server.poll() is None:
+            server.terminate()
+        server.wait()
+
+
 def render(out, name):
     png = os.path.join(out, name)
-    must(["xvfb-run", "-a", "-s", "-screen 0 1600x1200x24", "pvbatch", os.path.join(out, "paraview.py"), "--png", png], env=env)
+    under_xvfb(["pvbatch", os.path.join(out, "paraview.py"), "--png", png])
     check(os.path.exists(png), "pvbatch wrote no " + png)
     return pixels(png)
 
