@@ -245,7 +245,15 @@ void check_kill_and_resume(const std::string& tag, const std::vector<std::string
     killed = run_and_kill(args, out, armed_at, rng, delay);
   ASSERT_TRUE(killed) << "the run always ended before it could be killed";
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  EXPECT_FALSE(fs::exists(out / "results.h5")) << "a killed run must not leave a results.h5";
+  // The kill can land after the last frame, while the run writes its files: results.h5 (written
+  // under a temporary name and renamed) may then be there, but only whole; summary.json comes
+  // last and marks a finished run.
+  if (fs::exists(out / "results.h5")) {
+    std::cerr << "killed while the finished run wrote its files\n";
+    const hid_t f = H5Fopen((out / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    EXPECT_GE(f, 0) << "a killed run left a results.h5 that does not open";
+    if (f >= 0) H5Fclose(f);
+  }
   EXPECT_NE(text_of(out / "status.json").find("\"running\""), std::string::npos);
   if (cut_newest) {
     fs::path newest;
