@@ -88,15 +88,28 @@ void spread(ThicknessMap& m, double cx, double cy, double r, double bulk) {
           (total * m.cell_area());
 }
 
-// Largest 4-connected patch of inside cells thinner than `limit`.
+// Largest 4-connected patch of inside cells thinner than `limit` (the first of equal size).
 ThinPatch largest_thin_patch(const ThicknessMap& m, double limit) {
+  ThinPatch best;
+  for_each_region(
+      m, [&](std::size_t c) { return m.in_area[c] != 0 && m.thickness[c] < limit; },
+      [](std::size_t) { return 1.0; },
+      [&](const MapRegion& r) {
+        if (r.cells > best.cells) best = {r.cells, double(r.cells) * m.cell_area(), r.centre};
+      });
+  return best;
+}
+
+}  // namespace
+
+void for_each_region(const ThicknessMap& m, const std::function<bool(std::size_t)>& member,
+                     const std::function<double(std::size_t)>& weight,
+                     const std::function<void(const MapRegion&)>& visit) {
   std::vector<std::uint8_t> seen(m.thickness.size(), 0);
   std::vector<std::size_t> stack;
-  ThinPatch best;
-  const auto thin = [&](std::size_t c) { return m.in_area[c] != 0 && m.thickness[c] < limit; };
   for (std::size_t start = 0; start < m.thickness.size(); ++start) {
-    if (seen[start] || !thin(start)) continue;
-    ThinPatch p;
+    if (seen[start] || !member(start)) continue;
+    MapRegion r;
     double sx = 0.0, sy = 0.0;
     stack.assign(1, start);
     seen[start] = 1;
@@ -105,29 +118,25 @@ ThinPatch largest_thin_patch(const ThicknessMap& m, double limit) {
       stack.pop_back();
       const int i = static_cast<int>(c % std::size_t(m.nx)),
                 j = static_cast<int>(c / std::size_t(m.nx));
-      ++p.cells;
-      sx += m.x0 + (i + 0.5) * m.h;
-      sy += m.y0 + (j + 0.5) * m.h;
+      const double w = weight(c);
+      ++r.cells;
+      r.weight += w;
+      sx += w * (m.x0 + (i + 0.5) * m.h);
+      sy += w * (m.y0 + (j + 0.5) * m.h);
       const int ni[4] = {i - 1, i + 1, i, i}, nj[4] = {j, j, j - 1, j + 1};
       for (int k = 0; k < 4; ++k) {
         if (ni[k] < 0 || nj[k] < 0 || ni[k] >= m.nx || nj[k] >= m.ny) continue;
         const std::size_t q = m.index(ni[k], nj[k]);
-        if (!seen[q] && thin(q)) {
+        if (!seen[q] && member(q)) {
           seen[q] = 1;
           stack.push_back(q);
         }
       }
     }
-    if (p.cells > best.cells) {
-      p.area = double(p.cells) * m.cell_area();
-      p.centre = {sx / double(p.cells), sy / double(p.cells)};
-      best = p;
-    }
+    r.centre = {sx / r.weight, sy / r.weight};
+    visit(r);
   }
-  return best;
 }
-
-}  // namespace
 
 double auto_cell_size(const std::vector<DepositStone>& stones, double extent) {
   std::vector<double> d;

@@ -27,6 +27,7 @@
 //              thickness.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -70,6 +71,19 @@ struct ClassPlacement {
   Point2 centroid_offset{0.0, 0.0};  ///< resting mass centroid - area centroid [m]
   double along = 0.0, cross = 0.0;   ///< the offset along and across the current [m]
 };
+
+/// A 4-connected region of thickness-map cells: its cell count, the sum of a per-cell weight
+/// and the weight-weighted mean of its cell centres.
+struct MapRegion {
+  std::size_t cells = 0;
+  double weight = 0.0;
+  Point2 centre{0.0, 0.0};
+};
+/// Calls visit for each 4-connected region of the cells c with member(c), in the order of their
+/// lowest cell index; weight(c) > 0 weights the region's centre.
+void for_each_region(const ThicknessMap& m, const std::function<bool(std::size_t)>& member,
+                     const std::function<double(std::size_t)>& weight,
+                     const std::function<void(const MapRegion&)>& visit);
 
 /// Largest patch of inside cells below half the design thickness.
 struct ThinPatch {
