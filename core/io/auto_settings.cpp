@@ -8,35 +8,35 @@ namespace {
 
 using OrderedJson = nlohmann::ordered_json;
 
-// Evidence: bench/ladder on samples/paper-2.00.json (277 stones, 2.00 m/s), page
-// bench/ladder/results/paper-2.00/ladder.html (ladder.json beside it; docs/dem.md "Run time
+// Evidence: bench/ladder on samples/paper-2.00.json (277 stones, 2.00 m/s, koch_hill_cfdem drag),
+// page bench/ladder/results/paper-2.00/ladder.html (ladder.json beside it; docs/dem.md "Run time
 // against error"). Reference: DEM step 0.05 x Rayleigh time, fluid load every substep, outer
-// step 2.5 ms: 63.9 s. The automatic settings: 9.6 s (0.15 of the reference), largest class
-// error 0.29 % on mean drift x and 0.29 % on mean settling time. Another packing of the same
-// load (seed 2) differs from the reference by 1.03 % and 1.51 %. Wall times on the shared
-// machine scatter by about 25 % (frames-5 and auto do the same work: 7.1 s and 9.6 s). Every
-// number in the strings below is one of that page.
+// step 2.5 ms: 47.5 s. The automatic settings: 6.1 s (0.13 of the reference), largest class
+// error 0.33 % on mean drift x and 0.30 % on mean settling time. Another packing of the same
+// load (seed 2) differs from the reference by 2.57 % and 2.37 %. Wall times on the shared
+// machine scatter widely (5 and 100 frames/s do the same stepping as auto: 8.5 s and 11.4 s
+// against 6.1 s). Every number in the strings below is one of that page.
 constexpr const char* kEvidence =
-    "bench/ladder, samples/paper-2.00.json (277 stones): the automatic settings ran in 0.15 of "
-    "the reference's time (9.6 s against 63.9 s) with the largest class error 0.29 % on mean "
-    "drift x and 0.29 % on mean settling time; another packing of the same load (seed 2) "
-    "differs from the reference by 1.03 % and 1.51 % (docs/dem.md \"Run time against error\")";
+    "bench/ladder, samples/paper-2.00.json (277 stones): the automatic settings ran in 0.13 of "
+    "the reference's time (6.1 s against 47.5 s) with the largest class error 0.33 % on mean "
+    "drift x and 0.30 % on mean settling time; another packing of the same load (seed 2) "
+    "differs from the reference by 2.57 % and 2.37 % (docs/dem.md \"Run time against error\")";
 constexpr const char* kDemStep =
-    "; fixed steps of 0.5 and 0.9 x the Rayleigh time were within target too (0.75 % and "
-    "0.58 %) at 0.06 and 0.04 of the reference's time, but without the Hertz bound that keeps "
+    "; fixed steps of 0.5 and 0.9 x the Rayleigh time were within target too (0.66 % and "
+    "0.41 %) at 0.07 and 0.05 of the reference's time, but without the Hertz bound that keeps "
     "fast impacts stable, which this ladder does not test: not taken";
 constexpr const char* kLoadTolerance =
-    "; 0.05 was within target (0.28 %) in the same time, 0 (every substep) cost 1.6 x (15.1 s) "
+    "; 0.05 was within target (0.30 %) at 7.7 s, 0 (every substep) cost 2.6 x auto (15.8 s) "
     "for no gain";
-constexpr const char* kOuterStep = "; 0.0025 s and 0.04 s: 0.30 % and 0.29 %, same time";
-constexpr const char* kSleep = "; off: the same landings (0.29 %) in the same time";
+constexpr const char* kOuterStep = "; 0.0025 s and 0.04 s: 0.12 % and 0.41 %";
+constexpr const char* kSleep = "; off: the same landings (0.33 %) in 1.9 x the time (11.7 s)";
 constexpr const char* kStiffness =
     "never scaled automatically: the scene's modulus is the rock's. bench/ladder on "
-    "samples/paper-2.00.json: E / 10 was within target (0.42 % on mean drift) at 0.06 of the "
+    "samples/paper-2.00.json: E / 10 was within target (0.75 % on mean drift) at 0.06 of the "
     "reference's time; E / 100 and E / 1000 were stopped by the overlap guard (overlap above "
     "5 % of the radius)";
 constexpr const char* kPoints =
-    "point particles on samples/paper-2.00.json missed the contact reference by 20.95 % on "
+    "point particles on samples/paper-2.00.json missed the contact reference by 13.11 % on "
     "class mean drift (no collisions), at any relaxation fraction from 0.01 to 0.2";
 
 OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std::string& why) {
