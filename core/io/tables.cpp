@@ -103,7 +103,7 @@ std::vector<Column> columns_of(const OrderedJson& rows, Table table) {
   for (const auto& row : rows) {
     for (const auto& [key, v] : row.items()) {
       auto it =
-          std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.key == key; });
+          std::find_if(cols.begin(), cols.end(), [&k = key](const Column& c) { return c.key == k; });
       if (it == cols.end()) {
         const Field* f = find_field(key);
         Shape shape = f ? f->shape : Shape::scalar;
