@@ -307,11 +307,18 @@ int execute(const Segment& g) {
   try {
     ProgressPrinter progress(g.quiet);
     // VTK series and results.h5, as output asks (continued after a resume)
-    // A two-way run also writes its grid flow at every stone frame (flow.pvd, results.h5 /flow).
-    const std::vector<fluid::FlowSnapshot>* flows = sim.two_way() ? &sim.flow_frames() : nullptr;
+    // A two-way run also writes its grid flow at every stone frame (flow.pvd, results.h5 /flow),
+    // streamed: each snapshot is dropped once its files and the frame log have it.
+    io::FlowFrameSource flows;
+    if (sim.two_way()) flows = [&sim](std::size_t k) { return sim.flow_frame(k); };
     io::RunFileWriter files(
         g.out, sc, sim, g.from ? io::RunFileWriter::Start::resume : io::RunFileWriter::Start::fresh,
-        flows);
+        flows, g.from ? &g.from->flow : nullptr);
+    for (const auto& f : files.missing_flow_files())
+      std::fprintf(stderr,
+                   "riprap: vtk/%s was not on disk and cannot be rebuilt (the checkpoint "
+                   "keeps only its planes); flow.pvd leaves it out\n",
+                   f.c_str());
     std::optional<io::Checkpointer> checkpoints;
     if (g.cadence && g.from) checkpoints.emplace(g.out, *g.cadence, *g.from);
     if (g.cadence && !g.from) checkpoints.emplace(g.out, *g.cadence);
@@ -324,10 +331,15 @@ int execute(const Segment& g) {
         ScopedTimer timer(facts.wall.output);
         files.write_new_frames();
       }
+      if (checkpoints) {
+        ScopedTimer timer(checkpoint_s);
+        checkpoints->log_frames(sim, flows);
+      }
       // Only between frames, after the frame files: the state saved does not depend on when
       // the clock asked for it, and every frame it lists is on disk.
       if (checkpoints && !sim.finished() && checkpoints->due(sim.frames().size())) {
         ScopedTimer timer(checkpoint_s);
+        files.sync_flow_files();
         io::WallTimes w = facts.wall;
         w.total = total_now();
         const fs::path p = checkpoints->write(sc, sim, w, checkpoint_s, flows);
@@ -336,6 +348,7 @@ int execute(const Segment& g) {
         info["checkpoint_time"] = sim.time();
         write_status(g.out, "running", sc.name, info);
       }
+      sim.release_flow_frames(sim.frames().size());  // written and logged: drop (not the latest)
       progress.update(sim.progress());
     }
     {
@@ -453,7 +466,7 @@ int resume_command(const ResumeOptions& o) {
   const auto stones = scene::make_stones(sc);
   const auto sim = make_simulation(sc, stones);
   ArchiveReader ar(ck.state);
-  sim->restore_state(ar, std::move(ck.frames), std::move(ck.flow));  // flow: two-way only
+  sim->restore_state(ar, std::move(ck.frames));  // ck.flow (two-way): planes for results.h5
   if (!ar.at_end()) throw CheckpointError(ck.file.string() + ": state longer than expected");
   for (const auto& r : ck.rejected) std::fprintf(stderr, "riprap: skipped %s\n", r.c_str());
   if (!o.quiet)

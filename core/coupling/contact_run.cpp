@@ -112,27 +112,8 @@ void OneWaySimulation::advance_with_contacts(double t1) {
     if (any_active) {
       for (std::size_t i = 0; i < p_.size(); ++i)
         if (p_.active[i] != 0) flow_->begin_step(i, p_.x[i], p_.v[i], t);
-      const dem::AdvanceStats st = dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads);
-      totals_.contact_substeps += st.contact_substeps;
-      totals_.free_substeps += st.free_substeps;
-      totals_.particle_steps += st.particle_steps;
-      totals_.max_contacts = std::max(totals_.max_contacts, st.max_contacts);
-      totals_.fallbacks += st.fallbacks;
-      const double dt = t_next - t;
-      totals_.outer_dt_min = totals_.outer_steps ? std::min(totals_.outer_dt_min, dt) : dt;
-      totals_.outer_dt_max = std::max(totals_.outer_dt_max, dt);
-      ++totals_.outer_steps;
-      totals_.contact_particle_steps +=
-          st.particle_steps - st.free_substeps;  // free flight: one stone per free step
-      totals_.max_contact_mode = std::max(totals_.max_contact_mode, st.contact_mode);
-      totals_.sleeps += st.sleeps;
-      totals_.wakes += st.wakes;
-      totals_.max_sleeping = std::max(totals_.max_sleeping, st.sleeping);
-      totals_.sleeping_at_end = st.sleeping;
-      if (st.dt_max > 0.0) {
-        totals_.dt_min = totals_.dt_min > 0.0 ? std::min(totals_.dt_min, st.dt_min) : st.dt_min;
-        totals_.dt_max = std::max(totals_.dt_max, st.dt_max);
-      }
+      add_outer_step(totals_, dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads),
+                     t_next - t);
     } else {
       dem_state_.t = t_next;
     }

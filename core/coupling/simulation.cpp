@@ -221,6 +221,27 @@ void restore(ArchiveReader& ar, Frame& f) {
   ar.get(f.status);
 }
 
+void add_outer_step(ContactTotals& c, const dem::AdvanceStats& st, double dt) {
+  c.contact_substeps += st.contact_substeps;
+  c.free_substeps += st.free_substeps;
+  c.particle_steps += st.particle_steps;
+  c.max_contacts = std::max(c.max_contacts, st.max_contacts);
+  c.fallbacks += st.fallbacks;
+  c.outer_dt_min = c.outer_steps ? std::min(c.outer_dt_min, dt) : dt;
+  c.outer_dt_max = std::max(c.outer_dt_max, dt);
+  ++c.outer_steps;
+  c.contact_particle_steps += st.particle_steps - st.free_substeps;  // free flight: one stone
+  c.max_contact_mode = std::max(c.max_contact_mode, st.contact_mode);
+  c.sleeps += st.sleeps;
+  c.wakes += st.wakes;
+  c.max_sleeping = std::max(c.max_sleeping, st.sleeping);
+  c.sleeping_at_end = st.sleeping;
+  if (st.dt_max > 0.0) {
+    c.dt_min = c.dt_min > 0.0 ? std::min(c.dt_min, st.dt_min) : st.dt_min;
+    c.dt_max = std::max(c.dt_max, st.dt_max);
+  }
+}
+
 // ContactTotals layout 2: + outer steps, contact particle-steps, contact mode and sleep counts.
 void save(ArchiveWriter& ar, const ContactTotals& c) {
   ar.begin("coupling::ContactTotals", 2);
@@ -288,8 +309,7 @@ void OneWaySimulation::save_state(ArchiveWriter& ar) const {
   if (two_way_) two_way_->save_state(ar);  // solver fields, exchange, audit, totals, clock
 }
 
-void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames,
-                                     std::vector<fluid::FlowSnapshot> flows) {
+void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
   ar.begin("coupling::OneWaySimulation", 2);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");
@@ -320,12 +340,8 @@ void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frame
     throw CheckpointError(
         "checkpoint: fluid coupling (one-way / two-way) differs from the scene's");
   if (two_way_) {
-    if (flows.size() != frames.size())
-      throw CheckpointError("checkpoint: a two-way run needs a flow snapshot with every frame (" +
-                            std::to_string(flows.size()) + " for " + std::to_string(frames.size()) +
-                            " frames)");
     two_way_->restore_state(ar);
-    two_way_->restore_flow_frames(std::move(flows));
+    two_way_->resume_flow_frames(frames.size());
   }
   if (tracks_.size() != p_.size() || w_s_.size() != p_.size())
     throw CheckpointError("checkpoint corrupt: per-stone arrays of different lengths");

@@ -86,6 +86,9 @@ struct ContactTotals {
 };
 void save(ArchiveWriter& ar, const ContactTotals& c);
 void restore(ArchiveReader& ar, ContactTotals& c);
+/// Adds one outer step of length dt (one dem::advance call, or the DEM sub-steps of one two-way
+/// outer step) with its statistics to the run's totals; the one sum of both DEM paths.
+void add_outer_step(ContactTotals& c, const dem::AdvanceStats& st, double dt);
 
 class OneWaySimulation {
  public:
@@ -118,10 +121,15 @@ class OneWaySimulation {
   const dem::Particles& particles() const { return p_; }
   const std::vector<StoneTrack>& tracks() const { return tracks_; }
   const std::vector<Frame>& frames() const { return frames_; }
-  /// Two-way coupling: the coupler (grid solver, totals) and the flow at each frame's time
-  /// (flow_frames()[k] belongs to frames()[k]); null / empty otherwise.
+  /// Two-way coupling: the coupler (grid solver, totals); null otherwise.
   const TwoWayCoupler* two_way() const { return two_way_.get(); }
-  const std::vector<fluid::FlowSnapshot>& flow_frames() const;
+  /// Two-way: the grid flow at the time of frames()[k], while the run holds it (flow snapshots
+  /// are streamed: each is held until release_flow_frames() passes it, the latest always);
+  /// null otherwise.
+  const fluid::FlowSnapshot* flow_frame(std::size_t k) const;
+  /// Two-way: the files (and a checkpoint's frame log) have taken the snapshots of the frames
+  /// before k; the run drops them, except the latest. No-op for one-way runs.
+  void release_flow_frames(std::size_t k);
   /// Still-water terminal speed of each stone under the model's drag law [m/s].
   const std::vector<double>& terminal_speeds() const { return w_s_; }
 
@@ -131,10 +139,9 @@ class OneWaySimulation {
   void save_state(ArchiveWriter& ar) const;
   /// Restores a save_state() of a simulation built from the same scene, with the frames it had
   /// recorded; continuing from here is bit-identical to never having stopped. Throws
-  /// CheckpointError if the checkpoint does not fit this simulation.
-  /// A two-way run also takes the flow snapshot of every frame (the checkpoint's frame log).
-  void restore_state(ArchiveReader& ar, std::vector<Frame> frames,
-                     std::vector<fluid::FlowSnapshot> flows = {});
+  /// CheckpointError if the checkpoint does not fit this simulation. A two-way run holds no flow
+  /// snapshot of the restored frames (their files were written before the checkpoint).
+  void restore_state(ArchiveReader& ar, std::vector<Frame> frames);
 
  private:
   void advance_point_particles(double t1);

@@ -103,6 +103,21 @@ void TwoWayCoupler::record_flow_frame() {
   flow_frames_.push_back(fluid::snapshot(*solver_));
 }
 
+const fluid::FlowSnapshot* TwoWayCoupler::flow_frame(std::size_t k) const {
+  if (k < flow_base_ || k >= flow_frames_recorded()) return nullptr;
+  return &flow_frames_[k - flow_base_];
+}
+
+void TwoWayCoupler::release_flow_frames(std::size_t k) {
+  const std::size_t n = flow_frames_recorded();
+  if (n == 0) return;
+  const std::size_t keep_from = std::min(k, n - 1);  // the latest stays
+  if (keep_from <= flow_base_) return;
+  flow_frames_.erase(flow_frames_.begin(),
+                     flow_frames_.begin() + static_cast<std::ptrdiff_t>(keep_from - flow_base_));
+  flow_base_ = keep_from;
+}
+
 dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
   dem::AdvanceStats sum;
   const OneWayModel& m = *r.model;

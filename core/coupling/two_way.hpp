@@ -120,12 +120,21 @@ class TwoWayCoupler {
   const std::vector<Vec3>& stone_fluid_force() const { return force_; }
   /// Frozen loads of the last step (index = stone; valid where the stone was in the water).
   const std::vector<StoneLoad>& stone_loads() const { return load_; }
-  /// Flow at the recorded frame times (record_flow_frame).
-  const std::vector<fluid::FlowSnapshot>& flow_frames() const { return flow_frames_; }
+  /// Records the flow at the current time as the snapshot of the next stone frame.
   void record_flow_frame();
-  /// Resume: the flow frames of the checkpoint's frame log (one per stone frame).
-  void restore_flow_frames(std::vector<fluid::FlowSnapshot> frames) {
-    flow_frames_ = std::move(frames);
+  /// Flow snapshots are streamed, not kept: the run holds those of frames [first, recorded)
+  /// until their files are written (release_flow_frames), and always the latest one (for the
+  /// full last field of results.h5).
+  std::size_t flow_frames_recorded() const { return flow_base_ + flow_frames_.size(); }
+  /// The snapshot of stone frame k, or null if it is released (or not recorded).
+  const fluid::FlowSnapshot* flow_frame(std::size_t k) const;
+  /// Drops the snapshots of frames before k, except the latest recorded one.
+  void release_flow_frames(std::size_t k);
+  /// Resume: frames [0, n) were recorded before the checkpoint (their files are on disk); the
+  /// coupler holds none of them.
+  void resume_flow_frames(std::size_t n) {
+    flow_frames_.clear();
+    flow_base_ = n;
   }
   /// Everything the coupled steps change except the flow frames (two_way_state.cpp): for
   /// checkpoints and for frames recorded from a copy advanced ahead. Restoring into a coupler
@@ -164,7 +173,8 @@ class TwoWayCoupler {
   std::vector<FlowSample> seen_;      ///< flow a sleeper sees (filtered; two_way.hpp) per stone
   std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not yet set
   std::vector<std::uint8_t> asleep_;  ///< stone asleep at the start of this step
-  std::vector<fluid::FlowSnapshot> flow_frames_;
+  std::vector<fluid::FlowSnapshot> flow_frames_;  ///< of frames flow_base_, flow_base_ + 1, ...
+  std::size_t flow_base_ = 0;
   TwoWayTotals totals_;
   Vec3 audit_s_ = Vec3::Zero(), audit_f_ = Vec3::Zero();
   Vec3 pending_s_ = Vec3::Zero(), pending_i_ = Vec3::Zero(), step_implicit_ = Vec3::Zero();

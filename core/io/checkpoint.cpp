@@ -159,7 +159,7 @@ void read_frames(const fs::path& log, LoadedCheckpoint& c) {
   if (c.has_flow) c.flow.resize(c.frames.size());
   for (std::size_t k = 0; k < c.frames.size(); ++k) {
     coupling::restore(ar, c.frames[k]);
-    if (c.has_flow) fluid::restore(ar, c.flow[k]);
+    if (c.has_flow) restore(ar, c.flow[k]);
   }
   if (!ar.at_end())
     throw CheckpointError(log.string() + ": holds more than the " +
@@ -260,25 +260,25 @@ bool Checkpointer::due(std::size_t frames) const {
   return cadence_.wall_seconds >= 0.0 && wall_seconds() - last_wall_ >= cadence_.wall_seconds;
 }
 
-void Checkpointer::append_frames(const std::vector<coupling::Frame>& frames,
-                                 const std::vector<fluid::FlowSnapshot>* flow) {
-  if (logged_frames_ < frames.size()) {
-    if (has_flow_ >= 0 && has_flow_ != int(flow != nullptr))
-      throw std::logic_error("Checkpointer: flow snapshots given for some frames only");
-    has_flow_ = flow != nullptr;
-    if (flow && flow->size() < frames.size())
-      throw std::logic_error("Checkpointer: " + std::to_string(frames.size()) + " frames, " +
-                             std::to_string(flow->size()) + " flow snapshots");
-  }
+void Checkpointer::log_frames(const coupling::OneWaySimulation& sim, const FlowFrameSource& flow) {
+  const std::vector<coupling::Frame>& frames = sim.frames();
+  if (logged_frames_ >= frames.size()) return;
+  if (has_flow_ >= 0 && has_flow_ != int(bool(flow)))
+    throw std::logic_error("Checkpointer: flow planes given for some frames only");
+  has_flow_ = bool(flow);
   ArchiveWriter ar;
   for (std::size_t k = logged_frames_; k < frames.size(); ++k) {
     coupling::save(ar, frames[k]);
-    if (flow) fluid::save(ar, (*flow)[k]);
+    if (!flow) continue;
+    const fluid::FlowSnapshot* s = flow(k);
+    if (s == nullptr)
+      throw std::logic_error("Checkpointer: no flow snapshot for frame " + std::to_string(k) +
+                             " (log each frame before the run drops its snapshot)");
+    save(ar, flow_frame_planes(frames[k], *s));
   }
   const std::string& b = ar.bytes();
   const fs::path log = folder_ / kLogName;
   write_all(log_fd_, b.data(), b.size(), log);
-  if (::fdatasync(log_fd_) != 0) throw std::runtime_error(sys_error("cannot fsync", log));
   log_bytes_ += b.size();
   log_crc_ = crc32(b.data(), b.size(), log_crc_);
   logged_frames_ = frames.size();
@@ -286,8 +286,10 @@ void Checkpointer::append_frames(const std::vector<coupling::Frame>& frames,
 
 fs::path Checkpointer::write(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
                              const WallTimes& wall, double checkpoint_wall,
-                             const std::vector<fluid::FlowSnapshot>* flow) {
-  append_frames(sim.frames(), flow);
+                             const FlowFrameSource& flow) {
+  log_frames(sim, flow);
+  const fs::path log = folder_ / kLogName;
+  if (::fdatasync(log_fd_) != 0) throw std::runtime_error(sys_error("cannot fsync", log));
   ++sequence_;
   ArchiveWriter ar;
   ar.bytes() = header_bytes(kStateMagic);

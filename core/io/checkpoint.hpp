@@ -10,9 +10,12 @@
 //                           footer and the previous one is used.
 //   frames.rrfl             append-only log of every recorded frame (the history that results.h5
 //                           and the VTK series are rebuilt from on resume), each followed, in a
-//                           two-way run, by the grid-flow snapshot of that frame; each checkpoint
-//                           records the log's length and CRC-32 at that point, and a resume cuts
-//                           the log back to that length.
+//                           two-way run, by the planes of its grid flow that results.h5 keeps
+//                           (io::FlowFramePlanes; the full field of each frame is its .vti, on
+//                           disk before the checkpoint); frames are logged as they are recorded
+//                           (log_frames) and the log is fdatasync'ed at each checkpoint, which
+//                           records the log's length and CRC-32 at that point; a resume cuts the
+//                           log back to that length.
 // Checkpoints are taken only between frames (after advance_frame() and the frame files), so the
 // state saved does not depend on when the wall clock asked for it.
 #include <cstdint>
@@ -22,6 +25,7 @@
 
 #include "coupling/simulation.hpp"
 #include "fluid/flow_snapshot.hpp"
+#include "io/flow_files.hpp"
 #include "io/summary.hpp"
 #include "scene/scene.hpp"
 
@@ -49,11 +53,11 @@ struct LoadedCheckpoint {
   double checkpoint_wall = 0.0;  ///< of which writing checkpoints [s]
   std::uint64_t log_bytes = 0;
   std::uint32_t log_crc = 0;
-  std::vector<coupling::Frame> frames;    ///< every frame recorded up to the checkpoint
-  bool has_flow = false;                  ///< the run logged a flow snapshot with each frame
-  std::vector<fluid::FlowSnapshot> flow;  ///< then one per frame, else empty
-  std::string state;                      ///< OneWaySimulation::save_state() bytes
-  std::vector<std::string> rejected;      ///< newer checkpoints that could not be used, and why
+  std::vector<coupling::Frame> frames;  ///< every frame recorded up to the checkpoint
+  bool has_flow = false;                ///< the run logged its flow planes with each frame
+  std::vector<FlowFramePlanes> flow;    ///< then one per frame, else empty
+  std::string state;                    ///< OneWaySimulation::save_state() bytes
+  std::vector<std::string> rejected;    ///< newer checkpoints that could not be used, and why
 };
 
 /// True if DIR/checkpoint holds at least one checkpoint file (usable or not).
@@ -78,26 +82,27 @@ class Checkpointer {
 
   /// Whether a checkpoint is due now, with this many frames recorded.
   bool due(std::size_t frames) const;
-  /// Writes one (frame log first, then the state file); returns its path. wall: the times so far
-  /// (all segments), checkpoint_wall: of which checkpoints. flow (two-way runs): the flow
-  /// snapshot of every frame, logged with it; every call of one run passes it, or none does.
+  /// Appends the frames recorded since the last call to the frame log (not synced), with the
+  /// planes of their flow snapshots (two-way runs: flow, every call of one run passes it or
+  /// none does); call after every frame, while the snapshots are held.
+  void log_frames(const coupling::OneWaySimulation& sim, const FlowFrameSource& flow = {});
+  /// Writes one (the frame log first, logging any frames not yet logged, synced; then the state
+  /// file); returns its path. wall: the times so far (all segments), checkpoint_wall: of which
+  /// checkpoints.
   std::filesystem::path write(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
                               const WallTimes& wall, double checkpoint_wall,
-                              const std::vector<fluid::FlowSnapshot>* flow = nullptr);
+                              const FlowFrameSource& flow = {});
   /// The run finished: removes DIR/checkpoint.
   void remove();
 
  private:
-  void append_frames(const std::vector<coupling::Frame>& frames,
-                     const std::vector<fluid::FlowSnapshot>* flow);
-
   std::filesystem::path folder_;
   CheckpointCadence cadence_;
   int log_fd_ = -1;
   std::uint64_t log_bytes_ = 0;
   std::uint32_t log_crc_ = 0;
   std::size_t logged_frames_ = 0;
-  int has_flow_ = -1;  ///< -1: no frame logged yet; else whether snapshots are logged
+  int has_flow_ = -1;  ///< -1: no frame logged yet; else whether flow planes are logged
   std::uint64_t sequence_ = 0;
   double last_wall_ = 0.0;
   std::size_t last_frames_ = 0;

@@ -12,7 +12,9 @@
 #include <vtkNew.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include "common/error.hpp"
 #include "common/text_file.hpp"
+#include "fluid/solver_state.hpp"
 #include "io/vtk_arrays.hpp"
 #include "io/vtk_sequential.hpp"
 
@@ -119,6 +121,63 @@ FlowPlane flow_plane(const fluid::FlowSnapshot& s, int normal, double position) 
       p.fluid_fraction[q] = mix(s.fluid_fraction);
     }
   return p;
+}
+
+FlowFramePlanes flow_frame_planes(const coupling::Frame& f, const fluid::FlowSnapshot& s) {
+  // The fluid clock sums its own steps: allow it to differ from the frame time by rounding,
+  // not by a step (frames are milliseconds apart at least).
+  if (!(std::abs(s.time - f.time) <= 1e-6))
+    throw std::logic_error("flow snapshot at t = " + std::to_string(s.time) +
+                           " paired with the frame at t = " + std::to_string(f.time));
+  const fluid::Grid& g = s.grid;
+  FlowFramePlanes p;
+  p.time = s.time;
+  p.grid = g;
+  p.planes[0] = flow_plane(s, 2, grid_middle(g, 2));
+  p.planes[1] = flow_plane(s, 2, g.origin.z() + 0.5 * g.h[2]);
+  p.planes[2] = flow_plane(s, 1, grid_middle(g, 1));
+  p.planes[3] = flow_plane(s, 1, stone_plane_y(f, g));
+  return p;
+}
+
+void save(ArchiveWriter& ar, const FlowFramePlanes& p) {
+  ar.begin("io::FlowFramePlanes", 1);
+  ar.put(p.time);
+  fluid::save(ar, p.grid);
+  for (const FlowPlane& q : p.planes) {
+    ar.put(q.normal);
+    ar.put(q.position);
+    ar.put(q.na);
+    ar.put(q.nb);
+    ar.put(q.velocity);
+    ar.put(q.solid_velocity);
+    ar.put(q.pressure);
+    ar.put(q.fluid_fraction);
+  }
+}
+
+void restore(ArchiveReader& ar, FlowFramePlanes& p) {
+  ar.begin("io::FlowFramePlanes", 1);
+  ar.get(p.time);
+  fluid::restore(ar, p.grid);
+  for (std::size_t m = 0; m < p.planes.size(); ++m) {
+    FlowPlane& q = p.planes[m];
+    ar.get(q.normal);
+    ar.get(q.position);
+    ar.get(q.na);
+    ar.get(q.nb);
+    ar.get(q.velocity);
+    ar.get(q.solid_velocity);
+    ar.get(q.pressure);
+    ar.get(q.fluid_fraction);
+    const int nb = q.normal == 1 ? p.grid.n[2] : p.grid.n[1];
+    const std::size_t np = std::size_t(q.na) * std::size_t(q.nb);
+    if (q.normal != (m < 2 ? 2 : 1) || q.na != p.grid.n[0] || q.nb != nb ||
+        q.velocity.size() != np || q.solid_velocity.size() != np || q.pressure.size() != np ||
+        q.fluid_fraction.size() != np)
+      throw CheckpointError(std::string("checkpoint corrupt: flow plane ") + kFlowPlaneNames[m] +
+                            " does not fit its grid");
+  }
 }
 
 double stone_plane_y(const coupling::Frame& f, const fluid::Grid& g) {

@@ -10,10 +10,13 @@
 //   vtk/flow.pvd         its collection, at the stone frames' times (written with write_pvd).
 // and the planes of results.h5 /flow (hdf5_flow.hpp): a plane is the field on a cut through the
 // cell centres, linearly interpolated between the two cell layers around the cut.
+#include <array>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "common/archive.hpp"
 #include "coupling/simulation.hpp"
 #include "fluid/flow_snapshot.hpp"
 
@@ -42,6 +45,28 @@ struct FlowPlane {
 /// layers m and m + 1 the value is (1 - w) v_m + w v_(m+1), w the fractional distance; a cut
 /// outside the first or last centre takes that layer.
 FlowPlane flow_plane(const fluid::FlowSnapshot& s, int normal, double position);
+
+/// What results.h5 /flow keeps of one frame (hdf5_flow.hpp), and what a two-way checkpoint's
+/// frame log keeps of it instead of the whole snapshot (the full field of every frame is on
+/// disk as its .vti): the time, the grid and the four planes in the order mid_depth, near_bed,
+/// centreline, stone_plane.
+struct FlowFramePlanes {
+  double time = 0.0;
+  fluid::Grid grid;
+  std::array<FlowPlane, 4> planes;
+};
+inline constexpr std::array<const char*, 4> kFlowPlaneNames = {"mid_depth", "near_bed",
+                                                               "centreline", "stone_plane"};
+
+/// The planes of snapshot s, the flow at stone frame f (the stone plane follows f's stones).
+/// Throws std::logic_error if their times differ by more than 1 us.
+FlowFramePlanes flow_frame_planes(const coupling::Frame& f, const fluid::FlowSnapshot& s);
+void save(ArchiveWriter& ar, const FlowFramePlanes& p);
+void restore(ArchiveReader& ar, FlowFramePlanes& p);
+
+/// The grid-flow snapshot of stone frame k while the run holds it, null if it does not (a
+/// two-way run streams them: OneWaySimulation::flow_frame).
+using FlowFrameSource = std::function<const fluid::FlowSnapshot*(std::size_t k)>;
 
 /// Where the report's side view cuts the flow at this frame: the mean y of the stones in flight,
 /// else of the landed stones, else the middle of the grid; clamped into the grid [m].

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -215,17 +216,21 @@ ResultsFile::~ResultsFile() {
 }
 
 void ResultsFile::append(std::span<const coupling::Frame> frames,
-                         std::span<const fluid::FlowSnapshot> flows) {
+                         std::span<const FlowFramePlanes> flows) {
   if (!flows.empty() || impl_->flow) {
     if (flows.size() != frames.size())
       throw std::logic_error("ResultsFile::append: " + std::to_string(flows.size()) +
-                             " flow snapshots for " + std::to_string(frames.size()) + " frames");
+                             " flow frames for " + std::to_string(frames.size()) + " frames");
     if (!impl_->flow && !flows.empty()) {
       if (impl_->history.frames() != 0)
-        throw std::logic_error("ResultsFile::append: flow snapshots start after frame 0");
+        throw std::logic_error("ResultsFile::append: flow frames start after frame 0");
       impl_->flow = std::make_unique<FlowHistoryWriter>(hid_t(impl_->file), flows.front().grid);
     }
-    if (impl_->flow) impl_->flow->append(frames, flows);
+    for (std::size_t k = 0; k < flows.size(); ++k)
+      if (!(std::abs(flows[k].time - frames[k].time) <= 1e-6))
+        throw std::logic_error("ResultsFile::append: flow at t = " + std::to_string(flows[k].time) +
+                               " paired with the frame at t = " + std::to_string(frames[k].time));
+    if (impl_->flow) impl_->flow->append(flows);
   }
   constexpr std::size_t kBlock = 64;  // frames per extent: bounded buffer
   for (std::size_t f = 0; f < frames.size(); f += kBlock)
@@ -264,7 +269,11 @@ void write_results_h5(const fs::path& path, const scene::Scene& sc,
                       const coupling::OneWaySimulation& sim,
                       const std::vector<fluid::FlowSnapshot>& flows) {
   ResultsFile f(path, sc, sim.particles().size());
-  f.append(sim.frames(), flows);
+  std::vector<FlowFramePlanes> planes;
+  planes.reserve(flows.size());
+  for (std::size_t k = 0; k < flows.size() && k < sim.frames().size(); ++k)
+    planes.push_back(flow_frame_planes(sim.frames()[k], flows[k]));
+  f.append(sim.frames(), planes);
   f.finish(sc, sim, flows.empty() ? nullptr : &flows.back());
 }
 

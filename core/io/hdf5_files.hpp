@@ -23,6 +23,7 @@
 #include "coupling/simulation.hpp"
 #include "dem/particles.hpp"
 #include "fluid/flow_snapshot.hpp"
+#include "io/flow_files.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::io {
@@ -70,10 +71,9 @@ class ResultsFile {
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 
-  /// Appends frames to /history and, when flows is not empty (one snapshot per frame, two-way
-  /// runs), their planes to /flow (created at the first such call).
-  void append(std::span<const coupling::Frame> frames,
-              std::span<const fluid::FlowSnapshot> flows = {});
+  /// Appends frames to /history and, when flows is not empty (the planes of each frame, two-way
+  /// runs; io::flow_frame_planes), them to /flow (created at the first such call).
+  void append(std::span<const coupling::Frame> frames, std::span<const FlowFramePlanes> flows = {});
   std::size_t frames() const;
   std::size_t frames_per_chunk() const;
   /// Writes /run and /stones from the finished run (whose frames must all have been appended),

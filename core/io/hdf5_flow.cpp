@@ -96,35 +96,25 @@ FlowHistoryWriter::FlowHistoryWriter(std::int64_t file, const fluid::Grid& g) {
   attr_array(grp, "spacing", H5T_NATIVE_DOUBLE, std::vector<double>(g.h.begin(), g.h.end()));
   attr_array(grp, "cells", H5T_NATIVE_INT, std::vector<int>(g.n.begin(), g.n.end()));
   Id time = extensible(grp, "time", H5T_NATIVE_DOUBLE, {}, 1024, "s");
-  std::vector<PlaneSet> planes;
-  planes.push_back(make_plane(grp, "mid_depth", 2, grid_middle(g, 2), false, g));
-  planes.push_back(make_plane(grp, "near_bed", 2, g.origin.z() + 0.5 * g.h[2], false, g));
-  planes.push_back(make_plane(grp, "centreline", 1, grid_middle(g, 1), false, g));
-  planes.push_back(make_plane(grp, "stone_plane", 1, 0.0, true, g));
+  std::vector<PlaneSet> planes;  // the order of FlowFramePlanes::planes
+  planes.push_back(make_plane(grp, kFlowPlaneNames[0], 2, grid_middle(g, 2), false, g));
+  planes.push_back(make_plane(grp, kFlowPlaneNames[1], 2, g.origin.z() + 0.5 * g.h[2], false, g));
+  planes.push_back(make_plane(grp, kFlowPlaneNames[2], 1, grid_middle(g, 1), false, g));
+  planes.push_back(make_plane(grp, kFlowPlaneNames[3], 1, 0.0, true, g));
   impl_.reset(new Impl{g, std::move(grp), std::move(time), std::move(planes)});
 }
 
 FlowHistoryWriter::~FlowHistoryWriter() = default;
 
-void FlowHistoryWriter::append(std::span<const coupling::Frame> frames,
-                               std::span<const fluid::FlowSnapshot> flows) {
-  if (frames.size() != flows.size())
-    throw std::logic_error("FlowHistoryWriter: " + std::to_string(flows.size()) +
-                           " flow snapshots for " + std::to_string(frames.size()) + " frames");
-  for (std::size_t k = 0; k < flows.size(); ++k) {
-    const fluid::FlowSnapshot& s = flows[k];
-    if (!fluid::same_grid(s.grid, impl_->grid))
-      throw std::logic_error("FlowHistoryWriter: the snapshot at t = " + std::to_string(s.time) +
+void FlowHistoryWriter::append(std::span<const FlowFramePlanes> flows) {
+  for (const FlowFramePlanes& f : flows) {
+    if (!fluid::same_grid(f.grid, impl_->grid))
+      throw std::logic_error("FlowHistoryWriter: the flow at t = " + std::to_string(f.time) +
                              " is on another grid than the first one");
-    // The fluid clock sums its own steps: allow it to differ from the frame time by rounding,
-    // not by a step (frames are milliseconds apart at least).
-    if (!(std::abs(s.time - frames[k].time) <= 1e-6))
-      throw std::logic_error("FlowHistoryWriter: snapshot at t = " + std::to_string(s.time) +
-                             " paired with the frame at t = " + std::to_string(frames[k].time));
-    append_rows(impl_->time, H5T_NATIVE_DOUBLE, 1, &s.time, "/flow/time");
-    for (PlaneSet& ps : impl_->planes) {
-      const double at = ps.moving ? stone_plane_y(frames[k], s.grid) : ps.position;
-      const FlowPlane p = flow_plane(s, ps.normal, at);
+    append_rows(impl_->time, H5T_NATIVE_DOUBLE, 1, &f.time, "/flow/time");
+    for (std::size_t m = 0; m < impl_->planes.size(); ++m) {
+      PlaneSet& ps = impl_->planes[m];
+      const FlowPlane& p = f.planes[m];
       const std::string where = "/flow/" + ps.name + "/";
       if (ps.y) append_rows(*ps.y, H5T_NATIVE_DOUBLE, 1, &p.position, (where + "y").c_str());
       append_rows(ps.velocity, H5T_NATIVE_DOUBLE, 1, flat(p.velocity).data(),

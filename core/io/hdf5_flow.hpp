@@ -19,6 +19,7 @@
 
 #include "coupling/simulation.hpp"
 #include "fluid/flow_snapshot.hpp"
+#include "io/flow_files.hpp"
 
 namespace riprap::io {
 
@@ -30,10 +31,9 @@ class FlowHistoryWriter {
   FlowHistoryWriter(const FlowHistoryWriter&) = delete;
   FlowHistoryWriter& operator=(const FlowHistoryWriter&) = delete;
 
-  /// Appends one row per snapshot; frames[k] (the stone frame of flows[k]) places the stone
-  /// plane. Throws std::logic_error if the counts or the grid do not match, or a snapshot's time
-  /// differs from its frame's by more than 1 us.
-  void append(std::span<const coupling::Frame> frames, std::span<const fluid::FlowSnapshot> flows);
+  /// Appends one row per frame's planes (io::flow_frame_planes). Throws std::logic_error if the
+  /// grid does not match.
+  void append(std::span<const FlowFramePlanes> flows);
   std::size_t frames() const { return nf_; }
   /// Writes /flow/last from the last snapshot appended (call once, at the end).
   void write_last(const fluid::FlowSnapshot& s);

@@ -1,5 +1,10 @@
 #include "io/run_files.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <regex>
 #include <span>
 #include <stdexcept>
@@ -52,10 +57,13 @@ void remove_after_checkpoint(const fs::path& dir, std::size_t keep) {
 
 RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
                              const coupling::OneWaySimulation& sim, Start start,
-                             const std::vector<fluid::FlowSnapshot>* flow)
-    : dir_(dir), scene_(scene), sim_(sim), flow_(flow) {
-  fs::create_directories(dir_);
+                             FlowFrameSource flow, const std::vector<FlowFramePlanes>* restored)
+    : dir_(dir), scene_(scene), sim_(sim), flow_(std::move(flow)) {
   const auto& frames = sim_.frames();
+  if (start == Start::resume && flow_ && (restored == nullptr || restored->size() != frames.size()))
+    throw std::logic_error("RunFileWriter: a resumed two-way run needs the planes of its " +
+                           std::to_string(frames.size()) + " restored frames");
+  fs::create_directories(dir_);
   if (start == Start::fresh) {
     remove_previous_outputs(dir_);
   } else {
@@ -66,8 +74,9 @@ RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
     h5_ = std::make_unique<ResultsFile>(dir_ / "results.h5", scene_, sim_.particles().size());
   if (start == Start::resume) {
     // The frames up to the checkpoint were on disk before it was taken (each under its final
-    // name only when complete, but not fsync'ed: after a power loss one may be empty); one
-    // missing or empty is written again.
+    // name only when complete; the stone frames not fsync'ed: after a power loss one may be
+    // empty, and it is written again from the frame log; the flow frames were fsync'ed before
+    // the checkpoint, and the log keeps only their planes).
     for (std::size_t k = 0; scene_.output.vtk && k < frames.size(); ++k) {
       const std::string name = stones_frame_name(k);
       std::error_code ec;
@@ -76,30 +85,28 @@ RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
       pvd_.push_back({frames[k].time, name});
       if (flow_) {
         const std::string fname = flow_frame_name(k);
-        if (fs::file_size(dir_ / "vtk" / fname, ec) == 0 || ec)
-          write_flow_vti(dir_ / "vtk" / fname, flows(k, k + 1)[0]);
-        flow_pvd_.push_back({frames[k].time, fname});
+        if (fs::file_size(dir_ / "vtk" / fname, ec) == 0 || ec) {
+          missing_.push_back(fname);
+        } else {
+          flow_pvd_.push_back({frames[k].time, fname});
+        }
       }
     }
     written_ = frames.size();
-    if (h5_) h5_->append(std::span(frames), flows(0, frames.size()));
+    if (h5_) {
+      h5_->append(std::span(frames), flow_ ? std::span<const FlowFramePlanes>(*restored)
+                                           : std::span<const FlowFramePlanes>());
+    }
   }
 }
 
-std::span<const fluid::FlowSnapshot> RunFileWriter::flows(std::size_t from, std::size_t to) const {
-  if (!flow_) return {};
-  if (flow_->size() < to)
-    throw std::logic_error("RunFileWriter: " + std::to_string(sim_.frames().size()) +
-                           " frames but only " + std::to_string(flow_->size()) +
-                           " flow snapshots (a two-way run records one per frame)");
-  return std::span(*flow_).subspan(from, to - from);
-}
-
-void RunFileWriter::write_flow_frame(std::size_t k) {
-  const std::string name = flow_frame_name(k);
-  const fluid::FlowSnapshot& s = flows(k, k + 1)[0];
-  write_flow_vti(dir_ / "vtk" / name, s);
-  flow_pvd_.push_back({sim_.frames()[k].time, name});
+const fluid::FlowSnapshot& RunFileWriter::flow(std::size_t k) const {
+  const fluid::FlowSnapshot* s = flow_(k);
+  if (s == nullptr)
+    throw std::logic_error("RunFileWriter: no flow snapshot for frame " + std::to_string(k) +
+                           " of " + std::to_string(sim_.frames().size()) +
+                           " (a two-way run records one per frame and holds it until written)");
+  return *s;
 }
 
 RunFileWriter::~RunFileWriter() = default;
@@ -107,13 +114,21 @@ RunFileWriter::~RunFileWriter() = default;
 void RunFileWriter::write_new_frames() {
   const auto& frames = sim_.frames();
   if (frames.size() <= written_) return;
-  if (scene_.output.vtk) {
-    for (std::size_t k = written_; k < frames.size(); ++k) {
+  for (std::size_t k = written_; k < frames.size(); ++k) {
+    if (scene_.output.vtk) {
       const std::string name = stones_frame_name(k);
       write_stones_vtp(dir_ / "vtk" / name, sim_.particles(), frames[k]);
       pvd_.push_back({frames[k].time, name});
-      if (flow_) write_flow_frame(k);
     }
+    if (!flow_) continue;
+    const fluid::FlowSnapshot& s = flow(k);
+    if (scene_.output.vtk) {
+      const std::string fname = flow_frame_name(k);
+      write_flow_vti(dir_ / "vtk" / fname, s);
+      flow_pvd_.push_back({frames[k].time, fname});
+      unsynced_.push_back(dir_ / "vtk" / fname);
+    }
+    if (h5_) planes_.push_back(flow_frame_planes(frames[k], s));
   }
   written_ = frames.size();
   // results.h5 in blocks of whole chunks: one extent change per dataset and block, and each
@@ -123,8 +138,31 @@ void RunFileWriter::write_new_frames() {
   if (h5_ && frames.size() - h5_->frames() >= block) {
     const std::size_t whole = (frames.size() - h5_->frames()) / block * block;
     const std::size_t from = h5_->frames();
-    h5_->append(std::span(frames).subspan(from, whole), flows(from, from + whole));
+    const auto planes = std::span<const FlowFramePlanes>(planes_);
+    h5_->append(std::span(frames).subspan(from, whole), flow_ ? planes.subspan(0, whole) : planes);
+    if (flow_) planes_.erase(planes_.begin(), planes_.begin() + static_cast<std::ptrdiff_t>(whole));
   }
+}
+
+void RunFileWriter::sync_flow_files() {
+  for (const fs::path& p : unsynced_) {
+    const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      const int e = errno;
+      if (fd >= 0) ::close(fd);
+      throw std::runtime_error("cannot fsync " + p.string() + ": " + std::strerror(e));
+    }
+    ::close(fd);
+  }
+  if (!unsynced_.empty()) {
+    const fs::path vtk = dir_ / "vtk";
+    const int fd = ::open(vtk.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd >= 0) {
+      ::fsync(fd);
+      ::close(fd);
+    }
+  }
+  unsynced_.clear();
 }
 
 std::vector<fs::path> RunFileWriter::finish() {
@@ -143,9 +181,10 @@ std::vector<fs::path> RunFileWriter::finish() {
   }
   if (h5_) {
     const std::size_t from = h5_->frames(), nf = sim_.frames().size();
-    h5_->append(std::span(sim_.frames()).subspan(from), flows(from, nf));
+    h5_->append(std::span(sim_.frames()).subspan(from), std::span<const FlowFramePlanes>(planes_));
+    planes_.clear();
     const bool has_flow = flow_ && nf > 0;
-    h5_->finish(scene_, sim_, has_flow ? &flows(nf - 1, nf)[0] : nullptr);
+    h5_->finish(scene_, sim_, has_flow ? &flow(nf - 1) : nullptr);
     h5_.reset();
     written.push_back(dir_ / "results.h5");
   }
@@ -154,7 +193,7 @@ std::vector<fs::path> RunFileWriter::finish() {
 
 std::vector<fs::path> write_run_files(const fs::path& dir, const scene::Scene& scene,
                                       const coupling::OneWaySimulation& sim,
-                                      const std::vector<fluid::FlowSnapshot>* flow) {
+                                      const FlowFrameSource& flow) {
   RunFileWriter w(dir, scene, sim, RunFileWriter::Start::fresh, flow);
   return w.finish();
 }

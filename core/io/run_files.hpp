@@ -3,8 +3,11 @@
 //   output.vtk:  DIR/vtk/stones.pvd, DIR/vtk/stones_NNNNNN.vtp (one per frame), DIR/vtk/bed.vtp;
 //                two-way runs also DIR/vtk/flow.pvd, DIR/vtk/flow_NNNNNN.vti (flow_files.hpp)
 //   output.hdf5: DIR/results.h5 (with /flow for two-way runs)
-// A two-way run passes its grid-flow snapshots, one per recorded stone frame (same index, same
-// time), as a vector that grows with sim.frames(); a one-way run passes none.
+// A two-way run passes where its grid-flow snapshots are (io::FlowFrameSource, one per recorded
+// stone frame, same index and time); the writer reads each once, when its frame is new (the .vti
+// and the planes of results.h5), so the run can drop it afterwards
+// (OneWaySimulation::release_flow_frames): flow output is streamed, never held for the whole
+// run. Only the latest snapshot is read again, at finish() (/flow/last).
 // Each file is written under a temporary name and renamed; the .pvd and results.h5 are completed
 // last, so a collection never lists a frame that is not on disk and a results.h5 under its final
 // name is always complete. Reads the simulation, never changes it.
@@ -15,6 +18,7 @@
 
 #include "coupling/simulation.hpp"
 #include "fluid/flow_snapshot.hpp"
+#include "io/flow_files.hpp"
 #include "io/hdf5_files.hpp"
 #include "io/vtk_files.hpp"
 #include "scene/scene.hpp"
@@ -24,9 +28,10 @@ namespace riprap::io {
 /// Writes the VTK series and/or results.h5 of a finished run. Returns the paths written (the
 /// .pvd, the bed, results.h5; not every frame). Throws std::runtime_error naming the file on
 /// failure. Same files as RunFileWriter fed after the run.
-std::vector<std::filesystem::path> write_run_files(
-    const std::filesystem::path& dir, const scene::Scene& scene,
-    const coupling::OneWaySimulation& sim, const std::vector<fluid::FlowSnapshot>* flow = nullptr);
+std::vector<std::filesystem::path> write_run_files(const std::filesystem::path& dir,
+                                                   const scene::Scene& scene,
+                                                   const coupling::OneWaySimulation& sim,
+                                                   const FlowFrameSource& flow = {});
 
 /// The same files written while the run goes, for long runs: construct before the loop, call
 /// write_new_frames() after each advance_frame() (it writes the frames recorded since the last
@@ -41,16 +46,24 @@ class RunFileWriter {
   /// the frame files on disk up to the frames sim has (rewriting any that are missing), removes
   /// later ones and the temporaries of the interrupted run, and rebuilds results.h5 from the
   /// restored frames, so the finished files are those of an uninterrupted run.
-  /// flow (two-way runs; must outlive the writer): the grid-flow snapshot of each frame, read
-  /// like the frames (on resume: restored with them from the checkpoint's frame log).
+  /// flow (two-way runs): the grid-flow snapshot of each frame, read when the frame is new. On
+  /// resume the snapshots of the restored frames are gone: `restored` holds their planes (the
+  /// checkpoint's frame log) for results.h5, and their .vti files are those on disk (written,
+  /// and fsync'ed by sync_flow_files(), before the checkpoint was taken); one missing or empty
+  /// cannot be rebuilt: it is left out of flow.pvd and listed in missing_flow_files().
   RunFileWriter(const std::filesystem::path& dir, const scene::Scene& scene,
                 const coupling::OneWaySimulation& sim, Start start = Start::fresh,
-                const std::vector<fluid::FlowSnapshot>* flow = nullptr);
+                FlowFrameSource flow = {}, const std::vector<FlowFramePlanes>* restored = nullptr);
   ~RunFileWriter();
   RunFileWriter(const RunFileWriter&) = delete;
   RunFileWriter& operator=(const RunFileWriter&) = delete;
 
   void write_new_frames();
+  /// fsync's the flow files written since the last call (before a checkpoint: a resume cannot
+  /// rebuild them from the frame log, which keeps only their planes).
+  void sync_flow_files();
+  /// Resume: flow frames of the restored frames that were not on disk (left out of flow.pvd).
+  const std::vector<std::string>& missing_flow_files() const { return missing_; }
   /// Frames written to the VTK series so far (all of them are on disk).
   std::size_t frames_written() const { return written_; }
   /// Writes the rest: remaining frames, bed.vtp, stones.pvd (flow.pvd), /run, /stones (and
@@ -59,15 +72,16 @@ class RunFileWriter {
   std::vector<std::filesystem::path> finish();
 
  private:
-  /// Frame k's flow file and pvd entry (two-way runs).
-  void write_flow_frame(std::size_t k);
-  /// The snapshots of frames [from, to) (empty span for a one-way run).
-  std::span<const fluid::FlowSnapshot> flows(std::size_t from, std::size_t to) const;
+  /// The snapshot of frame k; throws std::logic_error if the source does not hold it.
+  const fluid::FlowSnapshot& flow(std::size_t k) const;
 
   std::filesystem::path dir_;
   const scene::Scene& scene_;
   const coupling::OneWaySimulation& sim_;
-  const std::vector<fluid::FlowSnapshot>* flow_;
+  FlowFrameSource flow_;
+  std::vector<FlowFramePlanes> planes_;  ///< of frames not yet in results.h5 (from h5_->frames())
+  std::vector<std::filesystem::path> unsynced_;  ///< flow files not yet fsync'ed
+  std::vector<std::string> missing_;
   std::vector<PvdEntry> pvd_, flow_pvd_;
   std::unique_ptr<ResultsFile> h5_;
   std::size_t written_ = 0;

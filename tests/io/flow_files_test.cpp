@@ -3,10 +3,11 @@
 // has the grid's geometry and, at the centre VTK computes for each cell, the analytic values;
 // flow.pvd lists every frame at its time; the planes of results.h5 /flow equal the analytic
 // field cut where the attributes say (interpolated as documented); /flow/last is the last
-// snapshot bit for bit; the checkpoint's frame log returns the snapshots bit for bit; and a
-// resume rebuilds the same files.
+// snapshot bit for bit; the checkpoint's frame log returns the planes bit for bit; and a
+// resume rebuilds results.h5 from them.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLImageDataReader.h>
 
+#include "fluid/solver_state.hpp"
 #include "io/checkpoint.hpp"
 #include "io/flow_files.hpp"
 #include "io_test_flow.hpp"
@@ -285,53 +287,88 @@ TEST_F(FlowH5, LastFrameIsTheFullLastSnapshotBitForBit) {
             static_cast<std::int64_t>(run().flows.size()) - 1);
 }
 
-TEST_F(FlowFiles, CheckpointFrameLogReturnsTheSnapshotsBitForBit) {
+io::FlowFrameSource all_of(const std::vector<fluid::FlowSnapshot>& flows) {
+  return [&flows](std::size_t k) { return k < flows.size() ? &flows[k] : nullptr; };
+}
+
+bool same_plane(const io::FlowPlane& a, const io::FlowPlane& b) {
+  auto bits = [](const std::vector<Vec3>& x, const std::vector<Vec3>& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), 24 * x.size()) == 0;
+  };
+  return a.normal == b.normal && a.position == b.position && a.na == b.na && a.nb == b.nb &&
+         bits(a.velocity, b.velocity) && bits(a.solid_velocity, b.solid_velocity) &&
+         a.pressure == b.pressure && a.fluid_fraction == b.fluid_fraction;
+}
+
+// The frame log keeps, per frame, the planes results.h5 is rebuilt from (not the whole field:
+// that is the frame's .vti, on disk before the checkpoint).
+TEST_F(FlowFiles, CheckpointFrameLogReturnsThePlanesBitForBit) {
   const fs::path d = dir() / "ck";
   io::CheckpointCadence every;
   every.frames = 1;
   every.text = "1frame";
   {
     io::Checkpointer ck(d, every);
-    ck.write(run().run.scene, *run().run.sim, io::WallTimes{}, 0.0, &run().flows);
+    ck.write(run().run.scene, *run().run.sim, io::WallTimes{}, 0.0, all_of(run().flows));
   }
   const io::LoadedCheckpoint c = io::load_checkpoint(d);
   ASSERT_TRUE(c.has_flow);
   ASSERT_EQ(c.flow.size(), run().flows.size());
   for (std::size_t k = 0; k < c.flow.size(); ++k) {
-    const auto& a = c.flow[k];
-    const auto& b = run().flows[k];
-    EXPECT_EQ(a.time, b.time);
-    EXPECT_EQ(std::memcmp(a.velocity.data(), b.velocity.data(), 24 * a.velocity.size()), 0);
-    EXPECT_EQ(a.pressure, b.pressure);
-    EXPECT_EQ(a.fluid_fraction, b.fluid_fraction);
+    const io::FlowFramePlanes want =
+        io::flow_frame_planes(run().run.sim->frames()[k], run().flows[k]);
+    EXPECT_EQ(c.flow[k].time, want.time);
+    EXPECT_TRUE(fluid::same_grid(c.flow[k].grid, want.grid));
+    for (std::size_t m = 0; m < want.planes.size(); ++m)
+      EXPECT_TRUE(same_plane(c.flow[k].planes[m], want.planes[m]))
+          << "frame " << k << " plane " << io::kFlowPlaneNames[m];
   }
   fs::remove_all(d);
 }
 
-// A resume (frames and snapshots restored from the frame log) rewrites a missing flow frame
-// with the same bytes, flow.pvd the same, and rebuilds /flow of results.h5.
-TEST_F(FlowFiles, ResumeRebuildsTheSameFlowFiles) {
+// A resume holds no snapshot of the restored frames: results.h5 /flow is rebuilt from the
+// logged planes (the same bytes), the flow frames on disk are kept, flow.pvd is rebuilt; one
+// missing from disk cannot be rebuilt, is reported and left out of flow.pvd.
+TEST_F(FlowFiles, ResumeRebuildsResultsFromTheLoggedPlanesAndReportsAMissingFlowFrame) {
   io_test::FlowRun r = io_test::make_flow_run("flow_resume");
   const fs::path vtk = r.run.dir / "vtk";
-  const std::string frame2 = bytes_of(vtk / io::flow_frame_name(2));
+  const std::string frame1 = bytes_of(vtk / io::flow_frame_name(1));
   const std::string pvd = bytes_of(vtk / "flow.pvd");
   std::vector<hsize_t> dims;
   hid_t f = H5Fopen((r.run.dir / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   const auto plane = read_h5(f, "/flow/stone_plane/velocity", &dims);
+  const auto mid = read_h5(f, "/flow/mid_depth/pressure", &dims);
   H5Fclose(f);
+  std::vector<io::FlowFramePlanes> logged;
+  for (std::size_t k = 0; k < r.flows.size(); ++k)
+    logged.push_back(io::flow_frame_planes(r.run.sim->frames()[k], r.flows[k]));
   fs::remove(vtk / io::flow_frame_name(2));
   fs::remove(vtk / "flow.pvd");
   {
-    io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::resume,
-                        &r.flows);
+    // only the latest snapshot is held (for /flow/last), as after a resumed run's last frame
+    const io::FlowFrameSource last = [&r](std::size_t k) {
+      return k + 1 == r.flows.size() ? &r.flows[k] : nullptr;
+    };
+    io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::resume, last,
+                        &logged);
+    ASSERT_EQ(w.missing_flow_files(), std::vector<std::string>{io::flow_frame_name(2)});
     w.finish();
   }
-  EXPECT_EQ(bytes_of(vtk / io::flow_frame_name(2)), frame2);
-  EXPECT_EQ(bytes_of(vtk / "flow.pvd"), pvd);
+  EXPECT_FALSE(fs::exists(vtk / io::flow_frame_name(2)));
+  EXPECT_EQ(bytes_of(vtk / io::flow_frame_name(1)), frame1);
+  const std::string now = bytes_of(vtk / "flow.pvd");
+  EXPECT_EQ(now.find(io::flow_frame_name(2)), std::string::npos);
+  EXPECT_NE(now.find(io::flow_frame_name(3)), std::string::npos);
+  EXPECT_EQ(std::count(now.begin(), now.end(), '\n') + 1, std::count(pvd.begin(), pvd.end(), '\n'));
   f = H5Fopen((r.run.dir / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   EXPECT_EQ(read_h5(f, "/flow/stone_plane/velocity", &dims), plane);
+  EXPECT_EQ(read_h5(f, "/flow/mid_depth/pressure", &dims), mid);
   H5Fclose(f);
+  // without the logged planes a resumed two-way run cannot rebuild results.h5
+  EXPECT_THROW(io::RunFileWriter(r.run.dir, r.run.scene, *r.run.sim,
+                                 io::RunFileWriter::Start::resume, all_of(r.flows), nullptr),
+               std::logic_error);
   fs::remove_all(r.run.dir);
 }
 
@@ -346,7 +383,7 @@ TEST(FlowFilesErrors, MissingSnapshotIsALogicErrorNotAShortFile) {
   std::vector<fluid::FlowSnapshot> flows{io_test::flow_snapshot_at(r.sim->frames()[0].time)};
   const fs::path d = fs::temp_directory_path() / ("riprap_io_flow_err_" + std::to_string(getpid()));
   {
-    io::RunFileWriter w(d, r.scene, *r.sim, io::RunFileWriter::Start::fresh, &flows);
+    io::RunFileWriter w(d, r.scene, *r.sim, io::RunFileWriter::Start::fresh, all_of(flows));
     EXPECT_THROW(w.write_new_frames(), std::logic_error);
   }
   EXPECT_FALSE(fs::exists(d / "results.h5"));

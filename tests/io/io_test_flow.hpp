@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "fluid/flow_snapshot.hpp"
+#include "io/flow_files.hpp"
+#include "io/run_files.hpp"
 #include "io_test_run.hpp"
 
 namespace riprap::io_test {
@@ -73,13 +75,21 @@ inline FlowRun make_flow_run(const std::string& tag,
   r.run.dir = std::filesystem::temp_directory_path() /
               ("riprap_io_" + tag + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(r.run.dir);
-  io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::fresh,
-                      &r.flows);
+  // Streamed as a two-way run does it: the source gives only the snapshots not yet released
+  // (the frames since the last write, and the latest), so a writer that read a snapshot twice
+  // would throw.
+  std::size_t released = 0;
+  const io::FlowFrameSource source = [&](std::size_t k) -> const fluid::FlowSnapshot* {
+    if (k >= r.flows.size() || (k < released && k + 1 != r.flows.size())) return nullptr;
+    return &r.flows[k];
+  };
+  io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::fresh, source);
   while (!r.run.sim->finished()) {
     r.run.sim->advance_frame();
     while (r.flows.size() < r.run.sim->frames().size())
       r.flows.push_back(flow_snapshot_at(r.run.sim->frames()[r.flows.size()].time));
     w.write_new_frames();
+    released = r.flows.size();
   }
   w.finish();
   return r;

@@ -69,8 +69,16 @@ TEST(TwoWayRun, FrameRateChangesNoResult) {
               static_cast<long long>(b->two_way()->totals().fluid_steps), a->frames().size(),
               b->frames().size());
   EXPECT_GT(a->frames().size(), b->frames().size());
-  EXPECT_EQ(a->flow_frames().size(), a->frames().size());
-  EXPECT_EQ(b->flow_frames().size(), b->frames().size());
+  EXPECT_EQ(a->two_way()->flow_frames_recorded(), a->frames().size());
+  EXPECT_EQ(b->two_way()->flow_frames_recorded(), b->frames().size());
+  // streamed: released snapshots are gone, the latest stays (results.h5 /flow/last)
+  const std::size_t n = b->frames().size();
+  ASSERT_NE(b->flow_frame(0), nullptr);
+  b->release_flow_frames(n);
+  EXPECT_EQ(b->flow_frame(0), nullptr);
+  EXPECT_EQ(b->flow_frame(n - 2), nullptr);
+  ASSERT_NE(b->flow_frame(n - 1), nullptr);
+  EXPECT_EQ(b->flow_frame(n - 1)->time, b->frames().back().time);
   expect_same_state(*a, *b);
 }
 
@@ -85,7 +93,7 @@ TEST(TwoWayRun, ResumedFromItsStateIsBitIdentical) {
   first->save_state(w);
   auto resumed = make(sc);
   ArchiveReader r(w.bytes());
-  resumed->restore_state(r, first->frames(), first->flow_frames());
+  resumed->restore_state(r, first->frames());  // holds no snapshot of the restored frames
   EXPECT_TRUE(r.at_end());
   while (!resumed->finished()) resumed->advance_frame();
 
@@ -95,7 +103,12 @@ TEST(TwoWayRun, ResumedFromItsStateIsBitIdentical) {
     EXPECT_EQ(straight->frames()[k].time, resumed->frames()[k].time) << "frame " << k;
     EXPECT_EQ(straight->frames()[k].x, resumed->frames()[k].x) << "frame " << k;
     EXPECT_EQ(straight->frames()[k].fluid_force, resumed->frames()[k].fluid_force) << "frame " << k;
-    EXPECT_EQ(straight->flow_frames()[k].velocity, resumed->flow_frames()[k].velocity)
+    if (k < first->frames().size()) {
+      EXPECT_EQ(resumed->flow_frame(k), nullptr) << "flow frame " << k;
+      continue;
+    }
+    ASSERT_NE(resumed->flow_frame(k), nullptr) << "flow frame " << k;
+    EXPECT_EQ(straight->flow_frame(k)->velocity, resumed->flow_frame(k)->velocity)
         << "flow frame " << k;
   }
 }
@@ -117,7 +130,7 @@ TEST(TwoWayRun, ResumeOfAOneWayStateIntoATwoWayRunIsRefused) {
   a.save_state(w);
   auto b = make(two);
   ArchiveReader r(w.bytes());
-  EXPECT_THROW(b->restore_state(r, a.frames(), {}), CheckpointError);
+  EXPECT_THROW(b->restore_state(r, a.frames()), CheckpointError);
 }
 
 }  // namespace
