@@ -466,7 +466,9 @@ int resume_command(const ResumeOptions& o) {
   const auto stones = scene::make_stones(sc);
   const auto sim = make_simulation(sc, stones);
   ArchiveReader ar(ck.state);
-  sim->restore_state(ar, std::move(ck.frames));  // ck.flow (two-way): planes for results.h5
+  // A copy: the checkpointer of the resumed segment continues the frame log from ck.frames (a
+  // moved-from, empty list made it log every frame again, after the cut-back log).
+  sim->restore_state(ar, ck.frames);  // ck.flow (two-way): the planes for results.h5
   if (!ar.at_end()) throw CheckpointError(ck.file.string() + ": state longer than expected");
   for (const auto& r : ck.rejected) std::fprintf(stderr, "riprap: skipped %s\n", r.c_str());
   if (!o.quiet)

@@ -31,7 +31,8 @@
 // tau_p cannot move it, and the step-to-step noise of the grid flow (Du/Dt and grad p above
 // all) would otherwise wake it every step (the DEM's load-change rule, dem/advance.hpp 6b).
 // Drag, the exchange and the wake test all use the filtered flow, so the audit stays exact; the
-// filter restarts from the instantaneous flow when the stone wakes.
+// filter restarts from the instantaneous flow when the stone wakes. The filtered flow is part of
+// the coupler's saved state (a resume, or a frame recorded ahead, must not lose it).
 // Wall layer: over a flat rough-wall bed (wall function, fluid/boundary.hpp) the first cell
 // centres lie at z_P = h/2, and the wall function assumes the log law of a rough wall below
 // them (Nikuradse 1933, z0 = k_s / 30); a stone whose centre lies below z_P sees that log law
@@ -170,8 +171,8 @@ class TwoWayCoupler {
   std::vector<Vec3> force_;              ///< last fluid force on each stone [N]
   std::vector<double> k_stone_, k_bed_;  ///< K_sl / rho per cell [1/s]
   std::vector<Vec3> rest_;            ///< explicit exchange impulse waiting for the next step [N s]
-  std::vector<FlowSample> seen_;      ///< flow a sleeper sees (filtered; two_way.hpp) per stone
-  std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not yet set
+  std::vector<FlowSample> seen_;      ///< low-pass filtered flow at each stone (a sleeper sees it)
+  std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not in water yet
   std::vector<std::uint8_t> asleep_;  ///< stone asleep at the start of this step
   std::vector<fluid::FlowSnapshot> flow_frames_;  ///< of frames flow_base_, flow_base_ + 1, ...
   std::size_t flow_base_ = 0;

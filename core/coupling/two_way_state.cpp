@@ -66,8 +66,10 @@ void restore(ArchiveReader& ar, TwoWayTotals& t) {
 
 }  // namespace
 
+// Layout 2: + the filtered flow of each stone (seen_, tau_): a sleeper's drag and load come
+// from it, so a resume (or a frame recorded ahead) needs it.
 void TwoWayCoupler::save_state(ArchiveWriter& ar) const {
-  ar.begin("coupling::TwoWayCoupler", 1);
+  ar.begin("coupling::TwoWayCoupler", 2);
   solver_->save_state(ar);
   flow_.save(ar);
   ar.put(rest_);
@@ -81,10 +83,19 @@ void TwoWayCoupler::save_state(ArchiveWriter& ar) const {
   ar.put(pending_scale_);
   ar.put(pending_);
   ar.put(t_);
+  ar.put(tau_);
+  ar.put(static_cast<std::uint64_t>(seen_.size()));
+  for (const FlowSample& f : seen_) {
+    ar.put(f.velocity);
+    ar.put(f.acceleration);
+    ar.put(f.pressure_gradient);
+    ar.put(f.fluid_fraction);
+    ar.put(f.water);
+  }
 }
 
 void TwoWayCoupler::restore_state(ArchiveReader& ar) {
-  ar.begin("coupling::TwoWayCoupler", 1);
+  ar.begin("coupling::TwoWayCoupler", 2);
   solver_->restore_state(ar);
   flow_.restore(ar);
   ar.get(rest_);
@@ -98,6 +109,18 @@ void TwoWayCoupler::restore_state(ArchiveReader& ar) {
   ar.get(pending_scale_);
   ar.get(pending_);
   ar.get(t_);
+  ar.get(tau_);
+  const auto ns = ar.get<std::uint64_t>();
+  if (ns != tau_.size())
+    throw CheckpointError("checkpoint: the coupler's filtered flow does not fit its stones");
+  seen_.assign(static_cast<std::size_t>(ns), FlowSample{});
+  for (FlowSample& f : seen_) {
+    ar.get(f.velocity);
+    ar.get(f.acceleration);
+    ar.get(f.pressure_gradient);
+    ar.get(f.fluid_fraction);
+    ar.get(f.water);
+  }
   if (rest_.size() != solver_->grid().cell_count())
     throw CheckpointError("checkpoint: the coupler's exchange field does not fit the grid");
 }

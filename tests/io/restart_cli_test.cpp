@@ -2,7 +2,9 @@
 // random time after a checkpoint and continued with `riprap resume DIR`: identical summary.json
 // (outside "wall_time"), results.h5 datasets and VTK files, bit for bit. On the DEM path the
 // newest checkpoint is also cut short before the resume, which must detect it and use the
-// previous one. `resume` on a finished run or a folder that is no run fails with a clear error.
+// previous one. A two-way run (grid flow, its files and the coupler's state) is killed after a
+// checkpoint with sleeping stones. `resume` on a finished run or a folder that is no run fails
+// with a clear error.
 #include <fcntl.h>
 #include <hdf5.h>
 #include <signal.h>
@@ -143,6 +145,12 @@ nlohmann::ordered_json summary_without_wall_time(const fs::path& dir) {
   auto j = nlohmann::ordered_json::parse(text_of(dir / "summary.json"));
   EXPECT_TRUE(j.contains("wall_time"));
   j.erase("wall_time");
+  // two-way: the wall seconds of the fluid and the DEM, and of the one-way companion
+  if (j["run"]["fidelity"].contains("two_way")) {
+    j["run"]["fidelity"]["two_way"].erase("wall_seconds_fluid");
+    j["run"]["fidelity"]["two_way"].erase("wall_seconds_dem");
+  }
+  if (j.contains("landing_shift")) j["landing_shift"].erase("one_way_wall_time_s");
   return j;
 }
 
@@ -163,7 +171,7 @@ std::string dataset_bytes(hid_t file, const std::string& path) {
   return buf;
 }
 
-void expect_same_results_h5(const fs::path& a, const fs::path& b) {
+void expect_same_results_h5(const fs::path& a, const fs::path& b, bool flow = false) {
   const hid_t fa = H5Fopen(a.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   const hid_t fb = H5Fopen(b.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(fa, 0) << a;
@@ -195,6 +203,21 @@ void expect_same_results_h5(const fs::path& a, const fs::path& b) {
     const std::string x = dataset_bytes(fa, ds), y = dataset_bytes(fb, ds);
     EXPECT_GT(x.size(), 0u) << ds;
     EXPECT_TRUE(x == y) << "results.h5 dataset " << ds << " differs";
+  }
+  if (flow) {  // two-way: the grid flow (planes rebuilt from the frame log, the last field)
+    for (const std::string plane : {"mid_depth", "near_bed", "centreline", "stone_plane"})
+      for (const char* field : {"velocity", "pressure", "fluid_fraction", "solid_velocity"}) {
+        const std::string ds = "flow/" + plane + "/" + field;
+        const std::string x = dataset_bytes(fa, ds), y = dataset_bytes(fb, ds);
+        EXPECT_GT(x.size(), 0u) << ds;
+        EXPECT_TRUE(x == y) << "results.h5 dataset " << ds << " differs";
+      }
+    for (const char* ds : {"flow/time", "flow/stone_plane/y", "flow/last/velocity",
+                           "flow/last/pressure", "flow/last/fluid_fraction"}) {
+      const std::string x = dataset_bytes(fa, ds), y = dataset_bytes(fb, ds);
+      EXPECT_GT(x.size(), 0u) << ds;
+      EXPECT_TRUE(x == y) << "results.h5 dataset " << ds << " differs";
+    }
   }
   const hid_t ga = H5Gopen2(fa, "run", H5P_DEFAULT), gb = H5Gopen2(fb, "run", H5P_DEFAULT);
   for (const char* name : {"steps", "simulated_time", "frames", "stones", "frame_interval"}) {
@@ -231,7 +254,8 @@ void expect_same_vtk(const fs::path& a, const fs::path& b) {
 /// The whole acceptance check for one scene; `cut_newest`: truncate the newest checkpoint before
 /// resuming (a write cut short), which must make resume fall back to the previous one.
 void check_kill_and_resume(const std::string& tag, const std::vector<std::string>& args,
-                           unsigned armed_at, bool cut_newest) {
+                           unsigned armed_at, bool cut_newest, int max_delay_ms = 300,
+                           bool flow = false) {
   const fs::path ref = scratch(tag + "_ref"), out = scratch(tag + "_killed");
   std::vector<std::string> a{"run", kPaper, "--out", ref.string(), "--quiet"};
   a.insert(a.end(), args.begin(), args.end());
@@ -241,7 +265,7 @@ void check_kill_and_resume(const std::string& tag, const std::vector<std::string
   std::random_device seed;
   std::mt19937 rng(seed());
   bool killed = false;
-  for (int attempt = 0, delay = 300; attempt < 4 && !killed; ++attempt, delay /= 4)
+  for (int attempt = 0, delay = max_delay_ms; attempt < 4 && !killed; ++attempt, delay /= 4)
     killed = run_and_kill(args, out, armed_at, rng, delay);
   ASSERT_TRUE(killed) << "the run always ended before it could be killed";
   EXPECT_FALSE(fs::exists(out / "summary.json"));
@@ -261,7 +285,7 @@ void check_kill_and_resume(const std::string& tag, const std::vector<std::string
   }
 
   EXPECT_EQ(summary_without_wall_time(ref).dump(), summary_without_wall_time(out).dump());
-  expect_same_results_h5(ref / "results.h5", out / "results.h5");
+  expect_same_results_h5(ref / "results.h5", out / "results.h5", flow);
   expect_same_vtk(ref, out);
   EXPECT_FALSE(fs::exists(out / "checkpoint")) << "a finished run keeps no checkpoint";
   EXPECT_NE(text_of(out / "status.json").find("\"done\""), std::string::npos);
@@ -286,6 +310,21 @@ TEST(RestartCli, DemKilledNewestCheckpointCutShortResumedEndsBitIdentical) {
   // Armed from frame 22 (t = 1.1 s): the stones are landing on each other, contacts carry
   // tangential histories (checkpoint_test.cpp checks the count at frame 30).
   check_kill_and_resume("dem", dem_args(), 22, true);
+}
+
+TEST(RestartCli, TwoWayKilledWithSleepersResumedEndsBitIdentical) {
+  // The DEM scene two-way: the grid (0.6 m cells over 2.5 m of water), its solver state, the
+  // exchange waiting for the next fluid step and the sleepers' filtered flow go through the
+  // checkpoint; the flow frames on disk stay, results.h5 /flow is rebuilt from the frame log.
+  // Killed as soon as checkpoint 40 (t = 2.0 s: the bag has landed, stones are asleep) is on
+  // disk, with 4 s of run left: no race with the end of the run, even on a loaded machine.
+  std::vector<std::string> args = dem_args();
+  args.back() = "time.end=6.0";
+  for (const char* s : {"fluid.coupling=two_way", "output.report=false"}) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  check_kill_and_resume("twoway", args, 40, false, 0, true);
 }
 
 TEST(RestartCli, ResumeOfAFolderThatIsNoRunFailsClearly) {
