@@ -31,7 +31,8 @@
 // tau_p cannot move it, and the step-to-step noise of the grid flow (Du/Dt and grad p above
 // all) would otherwise wake it every step (the DEM's load-change rule, dem/advance.hpp 6b).
 // Drag, the exchange and the wake test all use the filtered flow, so the audit stays exact; the
-// filter restarts from the instantaneous flow when the stone wakes.
+// filter restarts from the instantaneous flow when the stone wakes. The filtered flow is part of
+// the coupler's saved state (a resume, or a frame recorded ahead, must not lose it).
 // Wall layer: over a flat rough-wall bed (wall function, fluid/boundary.hpp) the first cell
 // centres lie at z_P = h/2, and the wall function assumes the log law of a rough wall below
 // them (Nikuradse 1933, z0 = k_s / 30); a stone whose centre lies below z_P sees that log law
@@ -120,12 +121,21 @@ class TwoWayCoupler {
   const std::vector<Vec3>& stone_fluid_force() const { return force_; }
   /// Frozen loads of the last step (index = stone; valid where the stone was in the water).
   const std::vector<StoneLoad>& stone_loads() const { return load_; }
-  /// Flow at the recorded frame times (record_flow_frame).
-  const std::vector<fluid::FlowSnapshot>& flow_frames() const { return flow_frames_; }
+  /// Records the flow at the current time as the snapshot of the next stone frame.
   void record_flow_frame();
-  /// Resume: the flow frames of the checkpoint's frame log (one per stone frame).
-  void restore_flow_frames(std::vector<fluid::FlowSnapshot> frames) {
-    flow_frames_ = std::move(frames);
+  /// Flow snapshots are streamed, not kept: the run holds those of frames [first, recorded)
+  /// until their files are written (release_flow_frames), and always the latest one (for the
+  /// full last field of results.h5).
+  std::size_t flow_frames_recorded() const { return flow_base_ + flow_frames_.size(); }
+  /// The snapshot of stone frame k, or null if it is released (or not recorded).
+  const fluid::FlowSnapshot* flow_frame(std::size_t k) const;
+  /// Drops the snapshots of frames before k, except the latest recorded one.
+  void release_flow_frames(std::size_t k);
+  /// Resume: frames [0, n) were recorded before the checkpoint (their files are on disk); the
+  /// coupler holds none of them.
+  void resume_flow_frames(std::size_t n) {
+    flow_frames_.clear();
+    flow_base_ = n;
   }
   /// Everything the coupled steps change except the flow frames (two_way_state.cpp): for
   /// checkpoints and for frames recorded from a copy advanced ahead. Restoring into a coupler
@@ -161,10 +171,11 @@ class TwoWayCoupler {
   std::vector<Vec3> force_;              ///< last fluid force on each stone [N]
   std::vector<double> k_stone_, k_bed_;  ///< K_sl / rho per cell [1/s]
   std::vector<Vec3> rest_;            ///< explicit exchange impulse waiting for the next step [N s]
-  std::vector<FlowSample> seen_;      ///< flow a sleeper sees (filtered; two_way.hpp) per stone
-  std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not yet set
+  std::vector<FlowSample> seen_;      ///< low-pass filtered flow at each stone (a sleeper sees it)
+  std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not in water yet
   std::vector<std::uint8_t> asleep_;  ///< stone asleep at the start of this step
-  std::vector<fluid::FlowSnapshot> flow_frames_;
+  std::vector<fluid::FlowSnapshot> flow_frames_;  ///< of frames flow_base_, flow_base_ + 1, ...
+  std::size_t flow_base_ = 0;
   TwoWayTotals totals_;
   Vec3 audit_s_ = Vec3::Zero(), audit_f_ = Vec3::Zero();
   Vec3 pending_s_ = Vec3::Zero(), pending_i_ = Vec3::Zero(), step_implicit_ = Vec3::Zero();
