@@ -12,6 +12,7 @@
 //    time grid, never cut at frame times, so the output cadence changes no result. A stone released
 //    above the water falls ballistically (air drag neglected) to its exact water-entry point before
 //    it joins the DEM.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -111,6 +112,11 @@ class OneWaySimulation {
   bool contacts() const { return dem_model_.has_value(); }
   /// Contacts with sleeping of resting stones (dem/advance.hpp, "Sleeping").
   bool contact_sleep() const { return contacts() && dem_model_->sleep.enabled; }
+  /// Stones crushed between two bodies so far (docs/dem.md, "Crushed stones").
+  std::size_t crushed_stones() const {
+    return static_cast<std::size_t>(
+        std::count(dem_state_.crushed.begin(), dem_state_.crushed.end(), std::uint8_t{1}));
+  }
   const ContactTotals& contact_totals() const { return totals_; }
   /// Guard for "auto" runs: if stones are still moving at this time the run stops with an error.
   double time_cap() const { return time_cap_; }

@@ -62,9 +62,32 @@ void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& t
   st.woken.clear();
 }
 
+void crush(DemState& st, Particles& p, double t, AdvanceStats& s) {
+  for (const std::uint32_t i : st.to_crush) {
+    st.crushed[i] = 1;
+    st.sleeping[i] = 1;  // frozen: never integrated, never in free flight
+    st.still_time[i] = 0.0;
+    st.contact_mode[i] = 0;
+    p.v[i].setZero();
+    p.omega[i].setZero();
+    st.force[i].setZero();
+    st.torque[i].setZero();
+    if (std::isnan(st.landing_time[i])) {  // squeezed onto the deposit: it stays in it
+      st.landing_time[i] = t;
+      st.landing_position[i] = p.x[i];
+    }
+    ++s.crushed;
+  }
+  const auto gone = [&](std::uint32_t i) { return st.crushed[i] != 0; };
+  std::erase_if(st.members, gone);
+  std::erase_if(st.list_set, gone);
+  st.to_crush.clear();
+  st.pairs_dirty = true;  // out of the pair list: its partners lose the contact
+}
+
 void wake_on_load_change(const DemModel& m, DemState& st, const Particles& p, AdvanceStats& s) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.active[i] || !st.sleeping[i]) continue;
+    if (!p.active[i] || !st.sleeping[i] || st.crushed[i]) continue;
     const ParticleLoad& l = st.load[i];
     const Vec3 now = l.force + l.drag_coeff * l.fluid_velocity;
     const double tol = m.sleep.load_fraction * l.force.norm();

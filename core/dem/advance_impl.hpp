@@ -15,6 +15,10 @@ namespace riprap::dem::detail {
 /// for a rebuild when anything changed (the owner of mixed pairs changes). Clears both lists.
 void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& to_sleep,
                        AdvanceStats& s);
+/// Crushes the stones in st.to_crush (docs/dem.md, "Crushed stones"): frozen where they are,
+/// landed there if they had not landed, out of st.members and, at the next list build, of the
+/// pair list. Clears st.to_crush.
+void crush(DemState& st, Particles& p, double t, AdvanceStats& s);
 /// Wakes sleepers whose load at zero velocity changed by more than load_fraction x |F_explicit|.
 void wake_on_load_change(const DemModel& m, DemState& st, const Particles& p, AdvanceStats& s);
 
@@ -129,7 +133,7 @@ inline void rebuild_pairs(const DemModel& m, DemState& st, const Particles& p,
   st.pairs.rebuild(p, st.list_set, m.r_max, st.grid, asleep, asleep.empty() ? nullptr : &lost);
   st.pairs_dirty = false;
   for (const std::uint32_t j : lost)
-    if (st.sleeping[j] && !st.wake_flag[j]) {
+    if (st.sleeping[j] && !st.wake_flag[j] && !st.crushed[j]) {
       st.wake_flag[j] = 1;
       st.woken.push_back(j);
     }
@@ -205,6 +209,7 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
       ++s.rebuilds;
     }
     contact_forces(m, st, p, h, t);
+    if (!st.to_crush.empty()) crush(st, p, t, s);
     s.max_contacts = std::max(s.max_contacts, st.contacts);
     member_steps += static_cast<std::int64_t>(st.members.size());
     for (auto i : st.members) {
@@ -295,7 +300,7 @@ void advance_chunk(const DemModel& m, DemState& st, Particles& p, double dt, Loa
   for (std::size_t i = 0; i < n; ++i)
     if (p.active[i]) eval_load(st, p, i, t0, loads);
   if (m.sleep.enabled) wake_on_load_change(m, st, p, s);
-  const std::size_t sleeps0 = s.sleeps, wakes0 = s.wakes;
+  const std::size_t sleeps0 = s.sleeps, wakes0 = s.wakes, crushed0 = s.crushed;
   bool all_contact = !m.time.free_flight;
   // The roll-back copy is needed in about one chunk in a thousand; its buffers are kept between
   // calls (copy-assignment reuses their capacity), so a chunk costs a copy, not fresh
@@ -326,6 +331,7 @@ void advance_chunk(const DemModel& m, DemState& st, Particles& p, double dt, Loa
     ++s.fallbacks;
     s.sleeps = sleeps0;  // the redo counts its own transitions
     s.wakes = wakes0;
+    s.crushed = crushed0;
   }
   if (st.members.empty()) st.contacts = 0;
   st.t = t0 + dt;
@@ -370,7 +376,7 @@ AdvanceStats advance(const DemModel& m, DemState& st, Particles& p, double dt_ou
   }
   for (std::size_t i = 0; i < n; ++i) {
     s.free_mode += p.active[i] && !st.contact_mode[i] && !st.sleeping[i];
-    s.sleeping += p.active[i] && st.sleeping[i];
+    s.sleeping += p.active[i] && st.sleeping[i] && !st.crushed[i];
   }
   s.contacts = st.contacts;
   if (!std::isfinite(s.dt_min)) s.dt_min = s.dt_max = dt_outer;

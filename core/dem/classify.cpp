@@ -41,8 +41,8 @@ void classify(const DemModel& m, DemState& st, const Particles& p, const std::ve
   for (std::uint32_t i = 0; i < n; ++i) {
     st.slack[i] = std::numeric_limits<double>::infinity();
     st.contact_mode[i] = 0;
-    if (!p.active[i]) continue;
-    if (p.radius[i] > m.r_max * (1.0 + 1e-12))  // the cell size and skin assume r <= r_max
+    if (!p.active[i] || st.crushed[i]) continue;  // crushed: out of every contact
+    if (p.radius[i] > m.r_max * (1.0 + 1e-12))    // the cell size and skin assume r <= r_max
       throw NumericalError("stone_larger_than_setup", "stone " + std::to_string(p.id[i]),
                            "radius " + std::to_string(p.radius[i]) +
                                " m exceeds the largest radius seen by make_dem_model; add every "

@@ -101,6 +101,10 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
     const double rho = p.mass[i] / (4.0 / 3.0 * kPi * r * r * r);
     m.rayleigh_min = std::min(m.rayleigh_min, critical_dt(hm, m.stone, r, rho, 0.0).rayleigh);
   }
+  if (!(spec.crush_strength >= 0.0) || !std::isfinite(spec.crush_strength))
+    throw InputError("dem::DemSpec::crush_strength", std::to_string(spec.crush_strength),
+                     ">= 0 Pa (0 = stones never crush)");
+  m.crush_coeff = crush_coefficient(spec.crush_strength, m.stone.youngs_modulus, hm.youngs_eff);
   m.skin = spec.skin > 0.0 ? spec.skin : spec.skin_fraction * 2.0 * m.r_max;
   if (!(m.skin > 0.0) && p.size() > 0)
     throw InputError("dem::DemSpec::skin_fraction", std::to_string(spec.skin_fraction), "> 0");
@@ -112,16 +116,27 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
   return m;
 }
 
+// Sphere of radius r between two rock surfaces, diametral load P (docs/dem.md, "Crushed
+// stones"): each contact stores (2/5) P delta with delta = (3 P / (4 E* sqrt r))^(2/3) (Hertz;
+// Johnson 1985, eq. 4.23), the stone holds V sigma_c^2 / (2 E) at its compressive strength
+// (V = 4/3 pi r^3). Setting P = c r^2: (4/5) c^(5/3) (3 / (4 E*))^(2/3) = (2/3) pi sigma_c^2 / E.
+double crush_coefficient(double sigma_c, double youngs, double youngs_eff) {
+  if (!(sigma_c > 0.0)) return 0.0;
+  const double c53 =
+      (5.0 * kPi / 6.0) * sigma_c * sigma_c / youngs * std::pow(4.0 * youngs_eff / 3.0, 2.0 / 3.0);
+  return std::pow(c53, 0.6);
+}
+
 std::string describe(const AdvanceStats& s) {
-  char buf[320];
+  char buf[384];
   std::snprintf(
       buf, sizeof buf,
       "dem: %d chunks, %lld contact substeps, %lld free-flight steps, dt %.3g..%.3g s, %zu stones "
       "in contact mode, %zu free, %zu contacts (max %zu), %zu list builds, %d fallbacks, "
-      "%zu asleep (+%zu, woken %zu)",
+      "%zu asleep (+%zu, woken %zu), %zu crushed",
       s.chunks, static_cast<long long>(s.contact_substeps), static_cast<long long>(s.free_substeps),
       s.dt_min, s.dt_max, s.contact_mode, s.free_mode, s.contacts, s.max_contacts, s.rebuilds,
-      s.fallbacks, s.sleeping, s.sleeps, s.wakes);
+      s.fallbacks, s.sleeping, s.sleeps, s.wakes, s.crushed);
   return buf;
 }
 
@@ -147,6 +162,8 @@ void DemState::resize(const Particles& p) {
   sleeping.resize(n, 0);
   still_time.resize(n, 0.0);
   sleep_load.resize(n, Vec3::Zero());
+  crushed.resize(n, 0);
+  load_abs.resize(n, 0.0);
   wake_flag.resize(n, 0);
   landed_now.resize(n, 0);
   kick.resize(n);
@@ -173,6 +190,7 @@ void restore(ArchiveReader& ar, ParticleLoad& l) {
   ar.get(l.torque);
 }
 
+// Layout 4 (session 5): + crushed.
 // Layout 3 (session 4): + support_height (the deposit height reference).
 // Layout 2 (session 2): + sleeping, still_time, sleep_load (sleep state) and load_ref (lazy
 // contact-mode loads; kept although rebuilt when a stone enters contact mode, so a resume
@@ -194,7 +212,7 @@ void restore(ArchiveReader& ar, LoadRef& r) {
 }
 
 void save(ArchiveWriter& ar, const DemState& s) {
-  ar.begin("dem::DemState", 3);
+  ar.begin("dem::DemState", 4);
   save(ar, s.pairs);
   save(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -220,10 +238,11 @@ void save(ArchiveWriter& ar, const DemState& s) {
   ar.put(s.sleep_load);
   ar.put_structs("dem::LoadRef", 1, s.load_ref);
   ar.put(s.support_height);
+  ar.put(s.crushed);
 }
 
 void restore(ArchiveReader& ar, DemState& s) {
-  ar.begin("dem::DemState", 3);
+  ar.begin("dem::DemState", 4);
   restore(ar, s.pairs);
   restore(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -249,6 +268,7 @@ void restore(ArchiveReader& ar, DemState& s) {
   ar.get(s.sleep_load);
   ar.get_structs("dem::LoadRef", 1, s.load_ref);
   ar.get(s.support_height);
+  ar.get(s.crushed);
 }
 
 }  // namespace riprap::dem

@@ -85,6 +85,10 @@ struct DemSpec {
   double skin_fraction = 0.05;  ///< Verlet skin = this x largest diameter
   double skin = 0.0;            ///< explicit skin [m] (overrides skin_fraction if > 0)
   double overlap_limit = 0.05;  ///< guard: overlap / smaller radius above this is an error
+  /// Crushing (docs/dem.md, "Crushed stones"): uniaxial compressive strength sigma_c of the rock
+  /// [Pa]; a stone squeezed between two bodies by a load above its crushing load
+  /// P_c = crush_coeff r^2 (DemModel) breaks. 0: stones never crush.
+  double crush_strength = 150e6;
 };
 
 /// Immutable after setup.
@@ -100,7 +104,16 @@ struct DemModel {
   double r_max = 0.0, r_min = 0.0;
   double rayleigh_min = 0.0;  ///< smallest Rayleigh time over all stones [s]
   double overlap_limit = 0.05;
+  /// Crushing load of a stone of radius r: P_c = crush_coeff r^2 [N] (0: never), from
+  /// DemSpec::crush_strength (crush_coefficient).
+  double crush_coeff = 0.0;
 };
+
+/// Coefficient c of the crushing load P_c = c r^2 of a rock sphere of radius r squeezed between
+/// two rock surfaces (Hertz, effective modulus youngs_eff): the load at which the elastic energy
+/// of its two contacts, 2 x (2/5) P delta, reaches the strain energy the stone holds at its
+/// compressive strength, V sigma_c^2 / (2 E). 0 when sigma_c is 0.
+double crush_coefficient(double sigma_c, double youngs, double youngs_eff);
 
 /// Validates the spec against the stones (also the not-yet-active ones) and builds the model.
 /// Throws InputError naming the key; a fixed dem_step above the Rayleigh time of the smallest
@@ -145,7 +158,8 @@ struct AdvanceStats {
   int fallbacks = 0;         ///< free-flight assumption broken: step redone in contact mode
   std::size_t sleeps = 0;    ///< stones that fell asleep during the call
   std::size_t wakes = 0;     ///< sleepers woken (hit, pushed or load changed)
-  std::size_t sleeping = 0;  ///< stones asleep at the end of the call
+  std::size_t sleeping = 0;  ///< stones asleep at the end of the call (crushed ones not counted)
+  std::size_t crushed = 0;   ///< stones crushed during the call
   std::int64_t load_evaluations = 0;  ///< loads evaluated in contact mode (after the first)
 };
 
@@ -178,6 +192,9 @@ struct DemState {
   std::vector<std::uint8_t> sleeping;  ///< 1: at rest, frozen (v = w = 0), an obstacle for others
   std::vector<double> still_time;      ///< how long the rest criterion has held [s]
   std::vector<Vec3> sleep_load;        ///< load at zero velocity when it fell asleep [N]
+  /// 1: crushed between two bodies (docs/dem.md, "Crushed stones"): frozen where it broke
+  /// (also sleeping = 1), landed there, out of every contact and step for the rest of the run.
+  std::vector<std::uint8_t> crushed;
   // Load impulse (two-way coupling only: on when load_impulse has one slot per stone; the
   // caller zeroes both at the start of each coupling step, so they are not checkpointed):
   // sum over the half-kicks of m dv - (h/2) F_contact, i.e. what the load (gravity, fluid and the
@@ -191,12 +208,14 @@ struct DemState {
   std::vector<std::uint8_t> wake_flag;      ///< scratch: 1 while listed in `woken`
   std::vector<std::uint8_t> landed_now;     ///< scratch: landed in the current contact pass
   std::vector<std::uint32_t> new_landings;  ///< scratch: those stones (cleared after the pass)
-  std::vector<KickCoeff> kick;              ///< scratch: half-kick coefficients (contact mode)
-  std::vector<LoadRef> load_ref;            ///< scratch: last load evaluation (contact mode)
-  bool pairs_dirty = false;                 ///< scratch: ownership changed, rebuild the list
-  std::vector<double> slack;                ///< scratch: free-flight guarantee per particle [m]
-  std::size_t contacts = 0;                 ///< touching pairs + wall contacts at the last substep
-  double t = 0.0;                           ///< current time [s]
+  std::vector<double> load_abs;  ///< scratch: sum of |contact force| on a member, last substep
+  std::vector<std::uint32_t> to_crush;  ///< scratch: members the last contact pass crushed
+  std::vector<KickCoeff> kick;          ///< scratch: half-kick coefficients (contact mode)
+  std::vector<LoadRef> load_ref;        ///< scratch: last load evaluation (contact mode)
+  bool pairs_dirty = false;             ///< scratch: ownership changed, rebuild the list
+  std::vector<double> slack;            ///< scratch: free-flight guarantee per particle [m]
+  std::size_t contacts = 0;             ///< touching pairs + wall contacts at the last substep
+  double t = 0.0;                       ///< current time [s]
 
   /// Grows every per-particle array to p.size() (new stones start without history).
   void resize(const Particles& p);

@@ -56,6 +56,7 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
     const double ri = p.radius[i], mi = p.mass[i];
     const double ei = mi + st.load[i].added_mass;  // inertia against contact forces (advance.hpp)
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    double abs_i = 0.0;
     bool any = false;
     [[maybe_unused]] double rim_speed = 0.0;
     if constexpr (Sleep) rim_speed = vi.norm() + ri * wi.norm();
@@ -103,6 +104,8 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
       }
       fi += c.force;
       ti += c.torque_i;
+      const double fa = c.force.norm();
+      abs_i += fa;
       any = true;
       ++touching;
       if constexpr (Sleep) {
@@ -118,9 +121,11 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
       }
       st.force[j] -= c.force;
       st.torque[j] += c.torque_j;
+      st.load_abs[j] += fa;
       st.touching[j] = 1;
     }
     if (any) st.touching[i] = 1;
+    st.load_abs[i] += abs_i;
     st.force[i] += fi;
     st.torque[i] += ti;
   }
@@ -151,6 +156,7 @@ template <class Law, class Roll>
   st.wall_touch[i] |= bit;
   st.force[i] += c.force;
   st.torque[i] += c.torque_i;
+  st.load_abs[i] += c.force.norm();
   st.touching[i] = 1;
   return true;
 }
@@ -170,6 +176,7 @@ std::size_t wall_loop(const BedLaw& bl, const BedRoll& br, const WallLaw& wl, co
   for (const std::uint32_t i : st.members) {
     st.force[i].setZero();
     st.torque[i].setZero();
+    st.load_abs[i] = 0.0;
     st.touching[i] = 0;
     st.support_height[i] = std::numeric_limits<double>::quiet_NaN();
     const Vec3& x = p.x[i];
@@ -210,6 +217,14 @@ void contact_forces(const DemModel& m, DemState& st, const Particles& p, double 
   st.contacts = n;
   for (const std::uint32_t i : st.new_landings) st.landed_now[i] = 0;
   st.new_landings.clear();
+  // Crushing (docs/dem.md, "Crushed stones"): the squeeze on a stone is the self-equilibrated
+  // part of its contact forces, P = (sum |f_k| - |sum f_k|) / 2 (two opposite forces F1, F2:
+  // min(F1, F2); a single contact, or forces that add up to a net push: 0).
+  if (m.crush_coeff > 0.0)
+    for (const std::uint32_t i : st.members) {
+      const double squeeze = 0.5 * (st.load_abs[i] - st.force[i].norm());
+      if (squeeze > m.crush_coeff * p.radius[i] * p.radius[i]) st.to_crush.push_back(i);
+    }
 }
 
 double contact_step(const DemModel& m, const DemState& st, const Particles& p, double v_max) {

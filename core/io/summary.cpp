@@ -403,6 +403,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
         {"particle_steps", c.particle_steps},
         {"contact_particle_steps", c.contact_particle_steps},
         {"max_contact_mode", c.max_contact_mode},
+        {"crushed", sim.crushed_stones()},
         {"sleep",
          {{"enabled", sim.contact_sleep()},
           {"fell_asleep", c.sleeps},

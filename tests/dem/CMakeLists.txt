@@ -2,7 +2,7 @@
 # the DEM tests link riprap_dem only, so they build while other folders are mid-change.
 add_executable(test_dem test_chung_ooi_normal.cpp test_chung_ooi_oblique.cpp test_dem_physics.cpp
                         test_dem_system.cpp test_dem_sleep.cpp test_dem_pair_history.cpp
-                        test_dem_wet_restitution.cpp test_dem_support.cpp)
+                        test_dem_wet_restitution.cpp test_dem_support.cpp test_dem_crush.cpp)
 target_link_libraries(test_dem PRIVATE riprap_dem GTest::gtest_main riprap_warnings)
 target_compile_definitions(test_dem PRIVATE RIPRAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_dem PROPERTIES LABELS dem DISCOVERY_TIMEOUT 60)

@@ -238,13 +238,13 @@ TEST(Stress, ARunThatNeverSettlesIsStoppedByAGuardThatNamesItselfAndTheStone) {
   fs::remove_all(r.dir);
 }
 
-// DISABLED (open defect, issue 15): the 2 m stone can land on a 0.02 m stone lying on the bed.
-// Pinned between them, the pebble's Hertz overlap under the boulder's momentum is of order
-// (15 m_boulder v^2 / (16 E* sqrt(R*)))^(2/5) ~ 0.1 m, far beyond the overlap guard's 0.25 r
-// (2.5 mm), so the guard stops the run ("overlap ... with a wall"). Whether a pebble is under the
-// boulder is chance: since quarry rock holds on the bed (shape rolling resistance) it happens
-// with this seed. A rock-crushing or a pinned-stone rule is needed, not another seed.
-TEST(Stress, DISABLED_StonesFromTwoCentimetresToTwoMetresInAFourMetrePerSecondCurrent) {
+// With this seed the 2 m stone lands on a 0.1 m stone lying on the bed (rock holds on the bed:
+// shape rolling resistance). Pinned between them, an elastic pebble's Hertz overlap under the
+// boulder's momentum would be of order (15 m_boulder v^2 / (16 E* sqrt(R*)))^(2/5) ~ 0.1 r and
+// more, past the overlap guard's 0.05 r; real rock breaks long before (docs/dem.md, "Crushed
+// stones"), and the DEM crushes it (tests/dem/test_dem_crush.cpp). Before that rule this test
+// was stopped by the guard ("overlap 0.0025 m with a wall", stone 10).
+TEST(Stress, StonesFromTwoCentimetresToTwoMetresInAFourMetrePerSecondCurrent) {
   const RunOutput r = run_scene("mixed_sizes_current.json");
   ASSERT_EQ(r.code, 0) << r.output;
   expect_finite_outputs(r);
