@@ -89,6 +89,9 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
   }
   m.overlap_limit = spec.overlap_limit;
   check_positive(spec.overlap_limit, "dem::DemSpec::overlap_limit", "> 0");
+  if (!(spec.r_bound >= 0.0) || !std::isfinite(spec.r_bound))
+    throw InputError("dem::DemSpec::r_bound", std::to_string(spec.r_bound), ">= 0 m");
+  m.r_max = spec.r_bound;  // raised below if a stone is larger
   m.r_min = std::numeric_limits<double>::infinity();
   m.rayleigh_min = std::numeric_limits<double>::infinity();
   const auto& hm = std::get<HertzMindlin>(m.stone_stone.law);

@@ -82,7 +82,12 @@ struct DemSpec {
   SideWalls walls;
   StepSpec time;
   SleepSpec sleep;
-  double skin_fraction = 0.05;  ///< Verlet skin = this x largest diameter
+  double skin_fraction = 0.05;  ///< Verlet skin = this x largest diameter (2 r_max)
+  /// Largest radius any stone of the run can have [m], known before the run (the scene's
+  /// gradation upper bound over all loads). The skin and the neighbour cell size follow
+  /// r_max = max(r_bound, largest stone given), so that adding stones (a later campaign throw)
+  /// never changes the steps of the others. 0: the largest stone given.
+  double r_bound = 0.0;
   double skin = 0.0;            ///< explicit skin [m] (overrides skin_fraction if > 0)
   double overlap_limit = 0.05;  ///< guard: overlap / smaller radius above this is an error
   /// Crushing (docs/dem.md, "Crushed stones"): uniaxial compressive strength sigma_c of the rock

@@ -59,6 +59,12 @@ coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_coun
   coupling::ContactSetup c;
   c.enabled = s.contact.enabled && (!s.contact.automatic || stone_count >= 2);
   c.spec = s.contact.dem;
+  // The DEM's skin and cell size from the largest stone the gradation can give (the upper end of
+  // the curve, the largest table class), not the largest one drawn: a campaign's later throw with
+  // a larger stone then changes nothing in the throws before it (docs/planning.md).
+  double d_bound = s.stones.continuous() ? s.stones.gradation.curve.d_max() : 0.0;
+  for (const GradationClass& k : s.stones.classes) d_bound = std::max(d_bound, k.diameter);
+  if (std::isfinite(d_bound)) c.spec.r_bound = 0.5 * d_bound;
   return c;
 }
 

@@ -143,11 +143,28 @@ TEST(Campaign, SuggestedNextThrowRaisesCoverage) {
   const Json run2 = read_json(d / "run" / "summary.json");
   const Json& c2 = run2["run"]["campaign"];
   ASSERT_EQ(c2["throws"].size(), 11u);
+  // Adding a throw changes nothing before it opens: the first ten throws' layers and landings
+  // are bit for bit the ten-throw run's, although the new throw's load (a different sample of
+  // the gradation) holds a larger stone. The DEM's skin and cell size come from the gradation's
+  // largest possible stone, not the largest drawn (docs/planning.md, "Campaigns"); before, they
+  // followed the whole run's largest stone and throw 10's coverage went from 0.360 to 0.416.
+  ASSERT_GT(d_max11, d_max10);  // the case this guards: the new throw holds a larger stone
+  double d_max10 = 0.0, d_max11 = 0.0;
+  std::size_t n10 = s["stones"].size();
+  for (const auto& st : s["stones"]) d_max10 = std::max(d_max10, st["diameter"].get<double>());
+  for (const auto& st : run2["stones"]) d_max11 = std::max(d_max11, st["diameter"].get<double>());
+  std::printf("largest stone: ten throws %.4f m, with the eleventh %.4f m\n", d_max10, d_max11);
+  // (Throw 10's own layer is taken at the end of the ten-throw run but before the eleventh
+  // opens in the other, so it is compared through its stones' landings only.)
+  for (std::size_t k = 0; k < 9; ++k)
+    EXPECT_EQ(c2["throws"][k]["layer"].dump(), c["throws"][k]["layer"].dump()) << "throw " << k;
+  for (std::size_t i = 0; i < n10; ++i) {
+    const Json &a = s["stones"][i], &b = run2["stones"][i];
+    EXPECT_EQ(a["landing_point"].dump(), b["landing_point"].dump()) << "stone " << i;
+    EXPECT_EQ(a["landing_time"].dump(), b["landing_time"].dump()) << "stone " << i;
+  }
   // The eleventh throw raises the coverage: over the ten-throw campaign and over the same run's
-  // layer just before it opened. (The first ten throws are not bit for bit the ten-throw run's:
-  // the DEM's skin and cell size follow the largest stone of the whole run, released or not,
-  // so a larger stone in the new throw changes the earlier throws at round-off, and a pile
-  // amplifies that. docs/planning.md, "Campaigns".)
+  // layer just before it opened.
   const double before_same_run = c2["throws"][9]["layer"]["coverage"].get<double>();
   const double after = c2["final"]["coverage"].get<double>();
   EXPECT_GT(after, before + 0.05) << "before " << before << ", after " << after;
