@@ -148,12 +148,12 @@ TEST(Campaign, SuggestedNextThrowRaisesCoverage) {
   // the gradation) holds a larger stone. The DEM's skin and cell size come from the gradation's
   // largest possible stone, not the largest drawn (docs/planning.md, "Campaigns"); before, they
   // followed the whole run's largest stone and throw 10's coverage went from 0.360 to 0.416.
-  ASSERT_GT(d_max11, d_max10);  // the case this guards: the new throw holds a larger stone
   double d_max10 = 0.0, d_max11 = 0.0;
   std::size_t n10 = s["stones"].size();
   for (const auto& st : s["stones"]) d_max10 = std::max(d_max10, st["diameter"].get<double>());
   for (const auto& st : run2["stones"]) d_max11 = std::max(d_max11, st["diameter"].get<double>());
   std::printf("largest stone: ten throws %.4f m, with the eleventh %.4f m\n", d_max10, d_max11);
+  ASSERT_GT(d_max11, d_max10);  // the case this guards: the new throw holds a larger stone
   // (Throw 10's own layer is taken at the end of the ten-throw run but before the eleventh
   // opens in the other, so it is compared through its stones' landings only.)
   for (std::size_t k = 0; k < 9; ++k)
