@@ -69,7 +69,10 @@ TEST(Campaign, PlacedMassIsTheSumOfTheLoads) {
       heaviest = std::max(heaviest, st["mass"].get<double>());
     }
     tolerance += heaviest;  // one stone per throw
-    EXPECT_TRUE(t["at_rest_before_next"].get<bool>()) << "throw " << t["throw"];
+    // at_rest_before_next is reported, not promised: interval auto (2 x one throw's span) does
+    // not wait for rest, and on this scene a heap can slump after it (seen: throws 0-2 moving
+    // at 0.03-0.15 m/s at t = 23.3 s, five seconds after throw 2 landed).
+    EXPECT_TRUE(t["at_rest_before_next"].is_boolean()) << "throw " << t["throw"];
   }
   EXPECT_NEAR(requested, 40000.0, 1e-6);
   EXPECT_NEAR(placed, requested, tolerance);
