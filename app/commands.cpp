@@ -89,10 +89,9 @@ std::unique_ptr<coupling::OneWaySimulation> make_simulation(
   auto sim = std::make_unique<coupling::OneWaySimulation>(
       scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
       scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
-  // Turbulent dispersion of the one-way tier (/current/turbulence); the two-way grid resolves
-  // its own flow.
-  if (auto p = scene::make_flow_perturbation(sc, stones); p && !sim->two_way())
-    sim->add_flow_perturbation(std::move(p));
+  // Turbulent dispersion (/current/turbulence): one-way, the walk on the current; two-way, its
+  // sub-grid part on the grid flow (coupling/turbulence/subgrid.hpp).
+  if (auto p = scene::make_flow_perturbation(sc, stones)) sim->add_flow_perturbation(std::move(p));
   return sim;
 }
 

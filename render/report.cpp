@@ -240,6 +240,8 @@ void run_facts(const Json& s, Data& d) {
   d.set("fidelity_reason", run["fidelity"]["reason"].get<std::string>());
   d.set("contacts", run["fidelity"]["contacts"].get<std::string>());
   fidelity_facts(run["fidelity"], d);
+  d.set("turbulence", run.contains("turbulence") ? run["turbulence"]["text"].get<std::string>()
+                                                 : std::string("none"));
   const Json& ts = run["time_stepping"];
   std::string stepping = ts["integrator"].get<std::string>();
   if (ts.contains("relaxation_fraction")) {

@@ -5,6 +5,7 @@ add_library(riprap_coupling STATIC drag_laws.cpp one_way.cpp simulation.cpp cont
                                    fluid_load.cpp flow_source.cpp grid_flow.cpp events.cpp
                                    two_way.cpp two_way_run.cpp two_way_state.cpp
                                    turbulence/homogeneous.cpp turbulence/nezu_nakagawa.cpp
-                                   turbulence/langevin.cpp turbulence/dispersion.cpp)
+                                   turbulence/langevin.cpp turbulence/dispersion.cpp
+                                   turbulence/subgrid.cpp)
 target_link_libraries(riprap_coupling PUBLIC riprap_dem riprap_fluid OpenMP::OpenMP_CXX fmt::fmt
                       PRIVATE riprap_warnings)

@@ -56,6 +56,10 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
 }
 
 void OneWaySimulation::add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
+  if (two_way_) {  // the coupler samples the grid through its own source (two_way.hpp)
+    two_way_->set_flow_perturbation(std::move(perturbation));
+    return;
+  }
   flow_ = std::make_shared<PerturbedFlow>(std::move(flow_), std::move(perturbation));
 }
 

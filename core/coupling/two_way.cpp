@@ -52,7 +52,28 @@ void add_stats(dem::AdvanceStats& sum, const dem::AdvanceStats& s) {
   sum.sleeping = s.sleeping;
 }
 
+// turb (issue 13): the grid as a FlowSource, the flow a stone of this step's mapping row sees.
+class GridSource final : public FlowSource {
+ public:
+  GridSource(const GridFlow& flow, const SolidMap& map, const std::vector<std::int32_t>& row)
+      : flow_(flow), map_(map), row_(row) {}
+  FlowSample sample(std::size_t stone, const Vec3& /*x*/, double /*t*/) const override {
+    return flow_.sample(map_, static_cast<std::size_t>(row_[stone]));
+  }
+
+ private:
+  const GridFlow& flow_;
+  const SolidMap& map_;
+  const std::vector<std::int32_t>& row_;
+};
+
 }  // namespace
+
+void TwoWayCoupler::set_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
+  perturbation_ = std::move(perturbation);
+  source_ = std::make_shared<GridSource>(flow_, map_, row_);
+  if (perturbation_) source_ = std::make_shared<PerturbedFlow>(source_, perturbation_);
+}
 
 TwoWayCoupler::TwoWayCoupler(const TwoWaySetup& setup, const OneWayModel& model) : setup_(setup) {
   fluid::FluidSpec& fs = setup_.fluid;
@@ -97,6 +118,7 @@ TwoWayCoupler::TwoWayCoupler(const TwoWaySetup& setup, const OneWayModel& model)
   if (bed.type == fluid::BcType::wall_function && flat) wall_z0_ = bed.roughness / 30.0;
   flow_.update(*solver_, 0.0);
   t_ = 0.0;
+  set_flow_perturbation(nullptr);
 }
 
 void TwoWayCoupler::record_flow_frame() {
@@ -186,7 +208,7 @@ void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& su
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (row_[i] < 0) continue;
     const std::size_t k = static_cast<std::size_t>(row_[i]);
-    FlowSample f = flow_.sample(map_, k);
+    FlowSample f = source_->sample(i, p.x[i], t_);  // turb: grid (+ perturbation)
     f.velocity -= correction_[i];  // the undisturbed-velocity correction of step 1 (if on)
     wall_layer(p.x[i], f);
     f = seen_flow(r, i, f, dt);
@@ -258,8 +280,9 @@ void TwoWayCoupler::map_solids(CoupledRun& r) {
     const double d = 2.0 * p.radius[i];
     // a sleeper's drag coefficient from the flow it has been seeing (filtered)
     FlowSample f = seen_[i];
+    source_->begin_step(i, p.x[i], p.v[i], t_);  // turb: renews the perturbation (if any)
     if (!asleep_[i]) {
-      f = flow_.sample(map_, k);
+      f = source_->sample(i, p.x[i], t_);
       wall_layer(p.x[i], f);
     }
     StoneLoad l = fluid_load(load_params_, d, p.mass[i], f, p.v[i]);

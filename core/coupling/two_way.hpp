@@ -48,6 +48,7 @@
 #include <optional>
 #include <vector>
 
+#include "coupling/flow_source.hpp"
 #include "coupling/fluid_load.hpp"
 #include "coupling/grid_flow.hpp"
 #include "coupling/one_way.hpp"
@@ -109,6 +110,14 @@ class TwoWayCoupler {
  public:
   /// Throws InputError for a grid the coupling cannot use (fewer than 2 cells a direction).
   TwoWayCoupler(const TwoWaySetup& setup, const OneWayModel& model);
+  TwoWayCoupler(const TwoWayCoupler&) = delete;  // source_ refers to this coupler's members
+  TwoWayCoupler& operator=(const TwoWayCoupler&) = delete;
+
+  // turb (issue 13): the stones see the grid through a FlowSource (flow_source.hpp), the grid
+  // flow at their mapping row plus an optional per-stone perturbation (the turbulent walk's
+  // sub-grid part, coupling/turbulence/subgrid.hpp). The perturbation's state is saved with the
+  // coupler's (save_state). Without one the samples are the grid's, bit for bit.
+  void set_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation);
 
   /// Advances the stones and the grid from their time to t1 in coupled steps (joins stones at
   /// their water entry, records events). Returns the DEM statistics summed over the steps.
@@ -149,6 +158,8 @@ class TwoWayCoupler {
   void measured_exchange(double dt, Vec3& implicit, Vec3& explicit_part) const;
 
   TwoWaySetup setup_;
+  std::shared_ptr<FlowSource> source_;              ///< the grid (+ perturbation) at the stones
+  std::shared_ptr<FlowPerturbation> perturbation_;  ///< null: none
   LoadParams load_params_;
   std::unique_ptr<fluid::FluidSolver> solver_;
   GridFlow flow_;

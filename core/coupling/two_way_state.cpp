@@ -81,6 +81,7 @@ void TwoWayCoupler::save_state(ArchiveWriter& ar) const {
   ar.put(pending_scale_);
   ar.put(pending_);
   ar.put(t_);
+  if (perturbation_) perturbation_->save(ar);  // turb: the walk (none: nothing, as before)
 }
 
 void TwoWayCoupler::restore_state(ArchiveReader& ar) {
@@ -98,6 +99,7 @@ void TwoWayCoupler::restore_state(ArchiveReader& ar) {
   ar.get(pending_scale_);
   ar.get(pending_);
   ar.get(t_);
+  if (perturbation_) perturbation_->restore(ar);
   if (rest_.size() != solver_->grid().cell_count())
     throw CheckpointError("checkpoint: the coupler's exchange field does not fit the grid");
 }

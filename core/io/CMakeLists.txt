@@ -1,8 +1,8 @@
 # I/O: summary.json and its spreadsheet copies (stones.csv, classes.csv); VTK, HDF5 and checkpoints with the outputs work. Reads state, never
 # mutates it.
 add_library(riprap_io STATIC summary.cpp auto_settings.cpp checkpoint.cpp tables.cpp
-                             campaign_summary.cpp)
-target_link_libraries(riprap_io PUBLIC riprap_scene riprap_analysis nlohmann_json::nlohmann_json PRIVATE riprap_warnings)
+                             campaign_summary.cpp turbulence_json.cpp)
+target_link_libraries(riprap_io PUBLIC riprap_scene riprap_analysis nlohmann_json::nlohmann_json PRIVATE riprap_warnings fmt::fmt)
 
 # The VTK time series and results.h5 (docs/outputs.md). A library of its own so that binaries
 # that never write these files (most test binaries, the scene checker) neither link VTK and HDF5

@@ -11,6 +11,7 @@
 #include "common/stats.hpp"
 #include "io/campaign_summary.hpp"
 #include "io/placement_json.hpp"
+#include "io/turbulence_json.hpp"
 #include "scene/gradation_report.hpp"
 
 namespace riprap::io {
@@ -385,6 +386,8 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
         {"wall_seconds_fluid", t.wall_fluid},
         {"wall_seconds_dem", t.wall_dem}};
   }
+  // The turbulence model that ran (io/turbulence_json.hpp).
+  run["turbulence"] = turbulence_json(sc, sim.two_way() != nullptr);
   if (sim.contacts()) {
     const auto& c = sim.contact_totals();
     run["time_stepping"] = {

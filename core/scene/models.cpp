@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "coupling/turbulence/dispersion.hpp"
+#include "coupling/turbulence/subgrid.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::scene {
@@ -35,8 +36,13 @@ std::shared_ptr<coupling::FlowPerturbation> make_flow_perturbation(
     const Scene& s, const std::vector<coupling::StoneInit>& stones) {
   if (!s.water.present || !s.turbulence.enabled()) return nullptr;
   const fluid::Current current(s.current, s.water.depth);
-  auto stats = coupling::turbulence::make_statistics(s.turbulence, s.water.depth,
-                                                     current.depth_mean(), s.current.bed_roughness);
+  std::shared_ptr<const coupling::turbulence::TurbulenceStatistics> stats =
+      coupling::turbulence::make_statistics(s.turbulence, s.water.depth, current.depth_mean(),
+                                            s.current.bed_roughness);
+  // Two-way: the walk carries the sub-grid part only (coupling/turbulence/subgrid.hpp; the
+  // grid's mixing-length closure resolves no channel turbulence, k_resolved = 0).
+  if (wants_two_way(s, stones))
+    stats = std::make_shared<coupling::turbulence::SubgridTurbulence>(std::move(stats));
   std::vector<std::int64_t> ids;
   ids.reserve(stones.size());
   for (const auto& st : stones) ids.push_back(st.id);
@@ -142,6 +148,9 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
                                                 : c < 0.0 ? BcType::inlet
                                                           : BcType::slip};
   }
+  // turb (issue 13): with /current/turbulence the grid runs the open-channel mixing-length eddy
+  // viscosity, the walk its sub-grid part (coupling/turbulence/subgrid.hpp).
+  if (s.turbulence.enabled()) fs.eddy_viscosity = fluid::EddyViscosity::mixing_length;
   fs.boundary.face[4] = fluid::FaceBc{fluid::BcType::wall_function};
   fs.boundary.face[4].roughness = s.current.bed_roughness;
   fs.time.dt_max = s.fluid.dt_max;
