@@ -90,6 +90,11 @@ int main(int argc, char** argv) {
                    "centroid (default: the resting mass centroid on the target) or share (the "
                    "largest share of the mass resting inside the design area)")
       ->check(CLI::IsMember({"centroid", "share"}));
+  plan_cmd
+      ->add_option("--ensemble", plan.ensemble,
+                   "With current.turbulence: members of the turbulent ensemble that confirms the "
+                   "plan found on the mean flow (default 8, 0: none)")
+      ->check(CLI::Range(0, 256));
   plan_cmd->add_flag("--quiet,-q", plan.quiet, "No progress");
 
   // Many runs of one scene (app/ensemble.hpp): Monte Carlo and sweeps, here or through Slurm.

@@ -17,6 +17,15 @@
 // with the steps bounded to the domain, finds the best release on the fast tier; ties of share
 // go to the resting centroid deepest inside the area. Its answer and the centroid plan's release
 // are both run at the scene's fidelity and the one with the larger share there is written.
+// Turbulence (/current/turbulence): each turbulent run is one realisation, so F would be a
+// random function of the release, which Broyden's method (and the compass search) cannot follow.
+// The search therefore runs on the mean flow (turbulence "none" on both tiers; the walk's mean
+// drift is within 1 % of the mean flow's, tests/turbulence), and the planned release is then
+// confirmed by a small ensemble with turbulence at the scene's fidelity (--ensemble N members,
+// seeds derived from the scene seed as riprap montecarlo derives them): plan.json "turbulence"
+// gives the ensemble's mean resting centroid, its miss and shift from the mean-flow answer, the
+// spread of the members' centroids along and across the current and the 95 % band of the mean
+// (1.96 sd / sqrt(N)), and with a design area the members' mass share inside.
 #include "app/plan.hpp"
 
 #include <fmt/format.h>
@@ -33,6 +42,7 @@
 
 #include "analysis/polygon.hpp"
 #include "common/error.hpp"
+#include "common/rng.hpp"
 #include "common/text_file.hpp"
 #include "common/timer.hpp"
 #include "coupling/simulation.hpp"
@@ -96,6 +106,7 @@ Outcome simulate(const scene::Scene& sc) {
   coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
                                  scene::make_run_controls(sc),
                                  scene::make_contact_setup(sc, stones.size()));
+  if (auto pert = scene::make_flow_perturbation(sc, stones)) sim.add_flow_perturbation(pert);
   while (!sim.finished()) sim.advance_frame();
   Outcome o;
   const auto& p = sim.particles();
@@ -181,6 +192,83 @@ scene::Json eval_json(const Evaluation& e) {
           {"wall_s", e.out.wall}};
 }
 
+// The turbulent ensemble at the planned release (top of this file).
+scene::Json confirm_with_turbulence(const scene::Json& base, const scene::Scene& sc,
+                                    const Vec2& p_plan, const Evaluation& mean_flow,
+                                    const Vec2& target, const PlanOptions& o) {
+  const double dir = sc.current.direction_deg * kPi / 180.0;
+  const Vec2 along(std::cos(dir), std::sin(dir)), across(-std::sin(dir), std::cos(dir));
+  const std::string text = moved_scene(base, sc, p_plan).dump();
+  std::vector<Vec2> c;
+  std::vector<double> share;
+  scene::Json members = scene::Json::array();
+  double wall = 0.0;
+  for (int m = 0; m < o.ensemble; ++m) {
+    Rng rng(sc.seed, "uncertainty/member/" + std::to_string(m));  // as riprap montecarlo
+    const std::uint64_t seed = rng.next() >> 11;
+    const Outcome out =
+        simulate(scene::load_scene_text(text, {"seed=" + std::to_string(seed)}, sc.base_dir));
+    wall += out.wall;
+    if (out.landed == 0) continue;  // counted below
+    c.push_back(out.centroid);
+    share.push_back(out.share());
+    members.push_back({{"seed", seed},
+                       {"centroid", {out.centroid.x(), out.centroid.y()}},
+                       {"mass_share_inside", out.share()}});
+    if (!o.quiet)
+      std::printf("plan: turbulent member %d (seed %llu) -> centroid (%8.3f, %8.3f)\n", m,
+                  static_cast<unsigned long long>(seed), out.centroid.x(), out.centroid.y());
+  }
+  const double n = static_cast<double>(c.size());
+  Vec2 mean = Vec2::Zero();
+  double ms = 0.0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    mean += c[k] / n;
+    ms += share[k] / n;
+  }
+  double va = 0.0, vc = 0.0, vs = 0.0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    va += std::pow((c[k] - mean).dot(along), 2) / std::max(1.0, n - 1);
+    vc += std::pow((c[k] - mean).dot(across), 2) / std::max(1.0, n - 1);
+    vs += std::pow(share[k] - ms, 2) / std::max(1.0, n - 1);
+  }
+  const double sd_a = std::sqrt(va), sd_c = std::sqrt(vc);
+  const double band = n > 1 ? 1.96 * std::sqrt(va + vc) / std::sqrt(n) : 0.0;
+  const Vec2 shift = mean - mean_flow.out.centroid;
+  const double miss = (mean - target).norm();
+  if (!o.quiet) {
+    std::printf(
+        "plan: with turbulence (%zu members) the mean resting centroid is %.3f m from the target "
+        "(95 %% band of the mean %.3f m), %.3f m from the mean-flow answer; members' sd %.3f m "
+        "along, %.3f m across the current\n",
+        c.size(), miss, band, shift.norm(), sd_a, sd_c);
+    if (miss > std::max(o.tolerance, band))
+      std::printf(
+          "plan: WARNING: the turbulent mean misses by more than the tolerance and its "
+          "band\n");
+  }
+  return {{"model", sc.turbulence.model == coupling::turbulence::TurbulenceModel::homogeneous
+                        ? "homogeneous"
+                        : "nezu_nakagawa"},
+          {"method",
+           "search on the mean flow (turbulence none), confirmed by an ensemble with turbulence at "
+           "the scene's fidelity, seeds as riprap montecarlo's members"},
+          {"members", o.ensemble},
+          {"members_landed", c.size()},
+          {"mean_centroid", {mean.x(), mean.y()}},
+          {"miss_of_mean", miss},
+          {"ci95_of_mean", band},
+          {"shift_from_mean_flow", {shift.x(), shift.y()}},
+          {"centroid_sd_along_current", sd_a},
+          {"centroid_sd_across_current", sd_c},
+          {"mass_share_inside", sc.design.area.size() >= 3
+                                    ? scene::Json{{"mean", ms}, {"sd", std::sqrt(vs)}}
+                                    : scene::Json(nullptr)},
+          {"within_tolerance", miss <= std::max(o.tolerance, band)},
+          {"wall_time_s", wall},
+          {"member_results", members}};
+}
+
 }  // namespace
 
 int plan_command(const PlanOptions& o) {
@@ -190,12 +278,14 @@ int plan_command(const PlanOptions& o) {
     throw InputError("--tolerance", fmt::format("{:g}", o.tolerance), "a distance > 0 m");
   const Vec2 target = parse_target(o.target, sc);
   const scene::Json base = scene::Json::parse(sc.resolved_json);
+  const bool turbulent = sc.turbulence.enabled() && sc.water.present;
+  // the search runs on the mean flow (turbulence: see the top of this file)
   const auto scene_at = [&](const Vec2& p, bool fast) {
     const scene::Json j = moved_scene(base, sc, p);
-    return scene::load_scene_text(
-        j.dump(),
-        fast ? std::vector<std::string>{"contact.model=none"} : std::vector<std::string>{},
-        sc.base_dir);
+    std::vector<std::string> sets;
+    if (fast) sets.push_back("contact.model=none");
+    if (turbulent) sets.push_back("current.turbulence=none");
+    return scene::load_scene_text(j.dump(), sets, sc.base_dir);
   };
   std::vector<Evaluation> evals;
   const auto evaluate = [&](const Vec2& p, bool fast, bool allow_empty = false) {
@@ -320,6 +410,11 @@ int plan_command(const PlanOptions& o) {
   auto [p_plan, e_plan] = by_share ? std::make_pair(p_fast, e_fast)
                                    : search(p_fast, evaluate(p_fast, false), false, o.max_full);
 
+  const scene::Json turbulence_report =
+      turbulent && o.ensemble > 0
+          ? confirm_with_turbulence(base, sc, p_plan, e_plan, target, o)
+          : scene::Json(turbulent ? scene::Json{{"members", 0}} : scene::Json(nullptr));
+
   // Offsets from the planned release point to where each class and the load came to rest, and
   // what the practice formula L = k V H / W^(1/6) (W in kg) gives along the current with the
   // k range of site practice, 0.74-0.9.
@@ -392,6 +487,7 @@ int plan_command(const PlanOptions& o) {
       {"method",
        "Broyden (1965) on the resting mass centroid, J0 = I; fast tier contact.model "
        "none, confirmed and corrected at the scene's fidelity"},
+      {"turbulence", turbulence_report},
       {"history", history}};
   fs::create_directories(o.out);
   write_text_atomic(o.out / "planned-scene.json", planned.dump(2) + "\n");

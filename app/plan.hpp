@@ -18,6 +18,9 @@ struct PlanOptions {
   /// resting inside the design area (a bounded compass search, plan.cpp).
   std::string objective = "centroid";
   int max_share = 40;  ///< fast-tier simulations of the share search
+  /// With /current/turbulence: members of the turbulent ensemble that confirms the plan found
+  /// on the mean flow (0: none).
+  int ensemble = 8;
   bool quiet = false;
 };
 

@@ -128,6 +128,38 @@ TEST(Sweep, DriftGrowsWithTheCurrent) {
   EXPECT_NE(slurp(s2 / "sweep.sbatch").find("#SBATCH --array=0-2"), std::string::npos);
 }
 
+// riprap plan with turbulence (app/plan.cpp): the search runs on the mean flow, so it finds
+// the release of the same scene without turbulence, bit for bit; the turbulent ensemble at the
+// planned release then scatters (identical inputs, other seeds) and its mean centroid stays on the
+// target within the walk's 1 % bias of the offset plus the ensemble's own 95 % band.
+TEST(Plan, TurbulentSceneSearchesOnTheMeanFlowAndConfirmsWithAnEnsemble) {
+  const fs::path out = kTmp / "plan";
+  ASSERT_EQ(sh(riprap() + " plan " + cheap_scene().string() + " --target 8,1 --out " +
+               out.string() + " --ensemble 6 --quiet"),
+            0);
+  const auto j = nlohmann::json::parse(slurp(out / "plan.json"));
+  EXPECT_TRUE(j["converged"].get<bool>());
+  // The search saw the mean flow: the same release as the plan of the scene without turbulence.
+  const fs::path calm = kTmp / "plan-calm";
+  ASSERT_EQ(sh(riprap() + " plan " + cheap_scene().string() + " --target 8,1 --out " +
+               calm.string() + " --set current.turbulence=none --quiet"),
+            0);
+  const auto c = nlohmann::json::parse(slurp(calm / "plan.json"));
+  EXPECT_EQ(j["release"], c["release"]) << "the search tiers must see the mean flow";
+  EXPECT_TRUE(c["turbulence"].is_null());
+  const auto& t = j["turbulence"];
+  ASSERT_TRUE(t.is_object()) << j.dump(2);
+  EXPECT_EQ(t["members"], 6);
+  EXPECT_EQ(t["members_landed"], 6);
+  const double sd = std::hypot(t["centroid_sd_along_current"].get<double>(),
+                               t["centroid_sd_across_current"].get<double>());
+  EXPECT_GT(sd, 0.005);  // the members differ: the walk ran
+  const double offset = std::abs(j["offset_along_current"].get<double>());
+  EXPECT_LT(t["miss_of_mean"].get<double>(),
+            0.05 + 0.01 * offset + t["ci95_of_mean"].get<double>());
+  EXPECT_EQ(t["member_results"].size(), 6u);
+}
+
 TEST(Ensemble, BadInputExitsTwoNamingTheKey) {
   const std::string base = riprap() + " montecarlo " + cheap_scene().string() + " --out " +
                            (kTmp / "bad").string() + " --quiet ";

@@ -18,6 +18,7 @@
 #include "coupling/turbulence/nezu_nakagawa.hpp"
 #include "coupling/turbulence/subgrid.hpp"
 #include "fluid/current.hpp"
+#include "io/turbulence_json.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap {
@@ -215,6 +216,47 @@ TEST(TwoWayTurbulence, SpreadOfIdenticalStonesIsTheOneWaySpread) {
   EXPECT_NEAR(two.sd_y / one.sd_y, 1.0, 0.10);
   EXPECT_LT(calm.sd_x, one.sd_x / 3.0);
   EXPECT_LT(calm.sd_y, one.sd_y / 3.0);
+}
+
+// summary.json run.turbulence records the model that ran: u* from the rough-bed log law of the
+// depth mean (Keulegan 1938: U = (u*/kappa)(ln(h/z0) - 1 + z0/h), z0 = k_s/30) and the
+// Nezu-Nakagawa intensities at mid-depth, sigma_i = D_i u* exp(-1/2); "none" says so.
+TEST(TurbulenceSummary, RecordsTheModelItsFrictionVelocityAndTheTwoWayRule) {
+  const std::string text = line_scene("one_way", "nezu_nakagawa");
+  const scene::Scene s = scene::load_scene_text(text);
+  const auto j = io::turbulence_json(s, false);
+  EXPECT_EQ(j["model"], "nezu_nakagawa");
+  const double z0 = 0.1 / 30.0, h = 15.0;  // default bed_roughness 0.1 m
+  const double us = 0.41 * 2.0 / (std::log(h / z0) - 1.0 + z0 / h);
+  EXPECT_NEAR(j["friction_velocity"].get<double>(), us, 1e-12);
+  const auto& sig = j["mid_depth"]["sigma"];
+  EXPECT_NEAR(sig[0].get<double>(), 2.30 * us * std::exp(-0.5), 1e-12);
+  EXPECT_NEAR(sig[1].get<double>(), 1.63 * us * std::exp(-0.5), 1e-12);
+  EXPECT_NEAR(sig[2].get<double>(), 1.27 * us * std::exp(-0.5), 1e-12);
+  EXPECT_EQ(j["seed"], 5);
+  EXPECT_FALSE(j.contains("two_way"));
+  const auto k = io::turbulence_json(s, true);
+  EXPECT_EQ(k["two_way"]["grid_eddy_viscosity"], "mixing_length");
+  EXPECT_EQ(k["two_way"]["k_resolved"], 0.0);
+  const auto n = io::turbulence_json(scene::load_scene_text(line_scene("one_way", "none")), false);
+  EXPECT_EQ(n["model"], "none");
+}
+
+// The sub-grid rule: with half of k resolved the walk keeps half the variance, half the time
+// scale and 2^(-3/2) of the length (Pope 2000, k/epsilon and k^(3/2)/epsilon at fixed epsilon).
+TEST(TurbulenceSummary, SubgridPartKeepsTheUnresolvedEnergy) {
+  auto base = coupling::turbulence::make_statistics(
+      coupling::turbulence::TurbulenceSpec{coupling::turbulence::TurbulenceModel::nezu_nakagawa},
+      15.0, 2.0, 0.1);
+  const auto b = base->at(7.5, 15.0);
+  const double k = 0.5 * b.sigma.squaredNorm();
+  const coupling::turbulence::SubgridTurbulence half(base, [&](double, double) { return 0.5 * k; });
+  const auto a = half.at(7.5, 15.0);
+  EXPECT_NEAR(a.sigma.squaredNorm(), 0.5 * b.sigma.squaredNorm(), 1e-12);
+  EXPECT_NEAR(a.lagrangian_time, 0.5 * b.lagrangian_time, 1e-12);
+  EXPECT_NEAR(a.eulerian_length, std::pow(0.5, 1.5) * b.eulerian_length, 1e-12);
+  const coupling::turbulence::SubgridTurbulence rans(base);
+  EXPECT_EQ(rans.at(7.5, 15.0).sigma, b.sigma);
 }
 
 }  // namespace
