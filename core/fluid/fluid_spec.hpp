@@ -23,7 +23,9 @@ enum class Convection { upwind, linear_upwind, central };
 ///  smagorinsky (Smagorinsky 1963): l = C_s Delta, Delta = (dx dy dz)^(1/3);
 ///  mixing_length (Prandtl; open channel): l = kappa z sqrt(1 - z/H), z above the bed, which
 ///  with the shear stress u*^2 (1 - z/H) of a uniform open channel gives the log law exactly.
-enum class EddyViscosity { none, smagorinsky, mixing_length };
+///  channel (turb, issue 13): prescribed nu_t = kappa u* z (1 - z/H) of a uniform open channel,
+///  independent of the resolved strain (eddy_viscosity.hpp); u* = FluidSpec::friction_velocity.
+enum class EddyViscosity { none, smagorinsky, mixing_length, channel };
 
 /// Boundary types of the six box faces.
 ///  inlet:     velocity from the Current profile (side faces: x, y); p zero gradient
@@ -64,6 +66,7 @@ struct FluidSpec {
   Convection convection = Convection::linear_upwind;
   EddyViscosity eddy_viscosity = EddyViscosity::none;
   double smagorinsky_cs = 0.17;     ///< C_s (OpenFOAM Ck = 0.094, Ce = 1.048 give 0.167)
+  double friction_velocity = 0.0;   ///< EddyViscosity::channel: bed shear velocity u* [m/s]
   bool ddt_fluid_fraction = false;  ///< continuity source d(eps)/dt (CFDEM useDDTvoidfraction)
   BoundarySpec boundary;
   CurrentSpec current;  ///< inlet profile (depth = grid length z)

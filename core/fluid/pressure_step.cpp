@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/error.hpp"
+#include "fluid/eddy_viscosity.hpp"
 #include "fluid/parallel.hpp"
 #include "fluid/piso.hpp"
 
@@ -230,6 +231,14 @@ void FluidSolver::update_eddy_viscosity() {
   const double nu = spec_.kinematic_viscosity;
   if (spec_.eddy_viscosity == EddyViscosity::none) {
     std::fill(f_.nu_eff.begin(), f_.nu_eff.end(), nu);
+  } else if (spec_.eddy_viscosity == EddyViscosity::channel) {  // turb: eddy_viscosity.hpp
+    const double depth = grid_.n[2] * grid_.h[2];
+    for (int k = 0; k < grid_.n[2]; ++k) {
+      const double nu_k =
+          nu + channel_eddy_viscosity((k + 0.5) * grid_.h[2], depth, spec_.friction_velocity);
+      for (int j = 0; j < grid_.n[1]; ++j)
+        for (int i = 0; i < grid_.n[0]; ++i) f_.nu_eff[cells.id(i, j, k)] = nu_k;
+    }
   } else {
     // cell-centred velocity on the whole padded cell box (lattice ghosts hold the BCs)
     // (a member: a fresh allocation per step made glibc grow and trim the heap every step)

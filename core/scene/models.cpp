@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "coupling/turbulence/dispersion.hpp"
+#include "coupling/turbulence/nezu_nakagawa.hpp"
 #include "coupling/turbulence/subgrid.hpp"
 #include "scene/scene.hpp"
 
@@ -148,9 +149,17 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
                                                 : c < 0.0 ? BcType::inlet
                                                           : BcType::slip};
   }
-  // turb (issue 13): with /current/turbulence the grid runs the open-channel mixing-length eddy
-  // viscosity, the walk its sub-grid part (coupling/turbulence/subgrid.hpp).
-  if (s.turbulence.enabled()) fs.eddy_viscosity = fluid::EddyViscosity::mixing_length;
+  // turb (issue 13): with /current/turbulence the grid runs the channel's eddy viscosity
+  // kappa u* z (1 - z/H) with the walk's u*, the walk its sub-grid part
+  // (coupling/turbulence/subgrid.hpp).
+  if (s.turbulence.enabled()) {
+    fs.eddy_viscosity = fluid::EddyViscosity::channel;
+    fs.friction_velocity = s.turbulence.friction_velocity > 0.0
+                               ? s.turbulence.friction_velocity
+                               : coupling::turbulence::log_law_friction_velocity(
+                                     fluid::Current(s.current, s.water.depth).depth_mean(),
+                                     s.water.depth, s.current.bed_roughness);
+  }
   fs.boundary.face[4] = fluid::FaceBc{fluid::BcType::wall_function};
   fs.boundary.face[4].roughness = s.current.bed_roughness;
   fs.time.dt_max = s.fluid.dt_max;

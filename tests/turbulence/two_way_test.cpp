@@ -2,7 +2,7 @@
 //  - the coupler takes the fluid velocity at a stone through its FlowSource: a perturbation that
 //    adds nothing changes no bit of a two-way run, one that adds a known velocity moves the
 //    stones by it (so the turbulent walk reaches two-way stones);
-//  - the grid's mixing-length eddy viscosity, switched on by /current/turbulence, keeps the
+//  - the grid's channel eddy viscosity, switched on by /current/turbulence, keeps the
 //    log-law mean profile of the walk's own u* (Nezu & Nakagawa 1993; Nikuradse 1933) and its
 //    nu_t is the walk's nu_t = kappa u* h xi (1 - xi);
 //  - identical stones from one line two-way with turbulence spread as they do one-way.
@@ -99,8 +99,8 @@ TEST(TwoWayTurbulence, ZeroPerturbationChangesNoBitAndAFixedOneMovesTheStones) {
   EXPECT_LT(side->two_way()->totals().audit_max, 1e-9);
 }
 
-// The grid of a turbulent two-way scene: mixing-length eddy viscosity; driven by the body force
-// u*^2 / H that balances the bed shear of the walk's u*, it keeps the rough-wall log law
+// The grid of a turbulent two-way scene: the channel eddy viscosity of the walk's u*; driven by the
+// body force u*^2 / H that balances the bed shear of the walk's u*, it keeps the rough-wall log law
 // u = (u*/kappa) ln(30 z / k_s) (Nikuradse 1933; Nezu & Nakagawa 1993, eq. 2.15 with A_r = 8.5)
 // within 3 %, and its nu_t follows kappa u* z (1 - z/H) within 5 % over 0.1 < xi < 0.9.
 TEST(TwoWayTurbulence, GridEddyViscosityGivesTheLogLawOfTheWalksFrictionVelocity) {
@@ -114,7 +114,9 @@ TEST(TwoWayTurbulence, GridEddyViscosityGivesTheLogLawOfTheWalksFrictionVelocity
   const auto stones = scene::make_stones(sc);
   coupling::TwoWaySetup tw = scene::make_two_way_setup(sc, stones);
   ASSERT_TRUE(tw.enabled);
-  ASSERT_EQ(tw.fluid.eddy_viscosity, fluid::EddyViscosity::mixing_length);
+  ASSERT_EQ(tw.fluid.eddy_viscosity, fluid::EddyViscosity::channel);
+  EXPECT_NEAR(tw.fluid.friction_velocity,
+              coupling::turbulence::log_law_friction_velocity(1.0, H, ks), 1e-15);
   const fluid::Current cur(sc.current, H);
   const double us = coupling::turbulence::log_law_friction_velocity(cur.depth_mean(), H, ks);
   fluid::FluidSolver fs(tw.fluid);
@@ -236,7 +238,7 @@ TEST(TurbulenceSummary, RecordsTheModelItsFrictionVelocityAndTheTwoWayRule) {
   EXPECT_EQ(j["seed"], 5);
   EXPECT_FALSE(j.contains("two_way"));
   const auto k = io::turbulence_json(s, true);
-  EXPECT_EQ(k["two_way"]["grid_eddy_viscosity"], "mixing_length");
+  EXPECT_EQ(k["two_way"]["grid_eddy_viscosity"].get<std::string>().rfind("channel", 0), 0u);
   EXPECT_EQ(k["two_way"]["k_resolved"], 0.0);
   const auto n = io::turbulence_json(scene::load_scene_text(line_scene("one_way", "none")), false);
   EXPECT_EQ(n["model"], "none");

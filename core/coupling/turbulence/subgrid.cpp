@@ -7,8 +7,9 @@
 namespace riprap::coupling::turbulence {
 
 SubgridRule subgrid_rule() {
-  return {"mixing_length", 0.0, "k_sgs = k_total - k_resolved = k_total (Nezu-Nakagawa)",
-          "the grid's mixing-length closure is RANS: its nu_t carries the whole Reynolds stress, "
+  return {"channel: nu_t = kappa u* z (1 - z/H) with the walk's u*", 0.0,
+          "k_sgs = k_total - k_resolved = k_total (Nezu-Nakagawa)",
+          "the grid's eddy viscosity is RANS: its nu_t carries the whole Reynolds stress, "
           "so the grid resolves the mean flow and the stones' own disturbance and no channel "
           "turbulence (k_resolved = 0); the walk has zero mean and carries the whole variance "
           "once"};

@@ -2,18 +2,19 @@
 // Turbulence in the two-way tier: the grid carries the eddy viscosity, the walk the sub-grid
 // variance, nothing twice.
 //
-// Grid: with current.turbulence on, the two-way grid solver runs the mixing-length eddy viscosity
-// of open-channel flow (fluid/fluid_spec.hpp EddyViscosity::mixing_length, computed in
-// fluid/pressure_step.cpp): nu_t = l^2 |S|, l^2 = (kappa z)^2 (1 - z/H) (Prandtl's mixing length
-// with the Nezu & Nakagawa 1993 damping towards the free surface, their section 4.2; the same
-// form as TELEMAC-3D's "Nezu and Nakagawa" mixing-length option). In a uniform channel the shear
-// stress is u*^2 (1 - z/H), so l^2 (du/dz)^2 = u*^2 (1 - z/H) gives du/dz = u* / (kappa z), the
-// log law, and nu_t = kappa u* z (1 - z/H) = kappa u* h xi (1 - xi): exactly the eddy viscosity
-// from which the walk's Nezu-Nakagawa time scale T_L = nu_t / sigma_v^2 is built
-// (nezu_nakagawa.hpp). Verified on the grid by tests/turbulence (log law of the mean profile).
+// Grid: with current.turbulence on, the two-way grid solver runs the eddy viscosity of a uniform
+// open channel, nu_t = kappa u* z (1 - z/H) with the walk's own u* (fluid/eddy_viscosity.hpp,
+// EddyViscosity::channel; Nezu & Nakagawa 1993, section 4.2): the log law with the linear shear
+// stress u*^2 (1 - z/H), du/dz = u* / (kappa z), and exactly the eddy viscosity from which the
+// walk's time scale T_L = nu_t / sigma_v^2 is built (nezu_nakagawa.hpp). The solver's mixing
+// length l^2 |S|, l^2 = (kappa z)^2 (1 - z/H), gives the same nu_t in the undisturbed channel
+// but responds to the strain of the flow the grid resolves on top of it: in the paper sample's
+// cloud (l up to ~2 m) it damped the cloud's downdraft and moved the class drifts by 9-18 % with
+// no walk at all, so the two-way tier prescribes the channel's profile instead. Verified on the
+// grid by tests/turbulence (log law of the mean profile, nu_t).
 //
 // Walk: the turbulent kinetic energy splits into the part the grid resolves and the rest,
-// k_sgs = k_total - k_resolved. The mixing-length closure is a Reynolds-averaged (RANS) one:
+// k_sgs = k_total - k_resolved. The channel eddy viscosity is a Reynolds-averaged (RANS) closure:
 // its nu_t carries the whole Reynolds stress -<u'w'> = nu_t du/dz = u*^2 (1 - xi) (which is why
 // the mean profile comes out as the log law), so the resolved field is the ensemble-mean flow plus
 // the stones' own disturbance (their wakes and the cloud's entrained flow, which the coupling
@@ -30,7 +31,7 @@
 // scale by k_sgs / k_total, and at the same dissipation rate epsilon the sub-grid eddies' time
 // and length scales shrink as k/epsilon and k^(3/2)/epsilon (Pope, S. B. 2000, Turbulent Flows,
 // Cambridge, sections 6.5 and 13.2): T_sgs = T_L (k_sgs / k), L_sgs = L_E (k_sgs / k)^(3/2).
-// With the mixing-length grid its k_resolved is 0 and it returns the base statistics unchanged
+// With the channel eddy viscosity its k_resolved is 0 and it returns the base statistics unchanged
 // (a factor of exactly 1).
 #include <functional>
 #include <memory>
