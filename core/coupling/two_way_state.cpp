@@ -92,6 +92,7 @@ void TwoWayCoupler::save_state(ArchiveWriter& ar) const {
     ar.put(f.fluid_fraction);
     ar.put(f.water);
   }
+  if (perturbation_) perturbation_->save(ar);  // turb: the walk (none: nothing, as before)
 }
 
 void TwoWayCoupler::restore_state(ArchiveReader& ar) {
@@ -121,6 +122,7 @@ void TwoWayCoupler::restore_state(ArchiveReader& ar) {
     ar.get(f.fluid_fraction);
     ar.get(f.water);
   }
+  if (perturbation_) perturbation_->restore(ar);
   if (rest_.size() != solver_->grid().cell_count())
     throw CheckpointError("checkpoint: the coupler's exchange field does not fit the grid");
 }

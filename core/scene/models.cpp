@@ -4,6 +4,8 @@
 
 #include "common/error.hpp"
 #include "coupling/turbulence/dispersion.hpp"
+#include "coupling/turbulence/nezu_nakagawa.hpp"
+#include "coupling/turbulence/subgrid.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::scene {
@@ -35,8 +37,13 @@ std::shared_ptr<coupling::FlowPerturbation> make_flow_perturbation(
     const Scene& s, const std::vector<coupling::StoneInit>& stones) {
   if (!s.water.present || !s.turbulence.enabled()) return nullptr;
   const fluid::Current current(s.current, s.water.depth);
-  auto stats = coupling::turbulence::make_statistics(s.turbulence, s.water.depth,
-                                                     current.depth_mean(), s.current.bed_roughness);
+  std::shared_ptr<const coupling::turbulence::TurbulenceStatistics> stats =
+      coupling::turbulence::make_statistics(s.turbulence, s.water.depth, current.depth_mean(),
+                                            s.current.bed_roughness);
+  // Two-way: the walk carries the sub-grid part only (coupling/turbulence/subgrid.hpp; the
+  // grid's mixing-length closure resolves no channel turbulence, k_resolved = 0).
+  if (wants_two_way(s, stones))
+    stats = std::make_shared<coupling::turbulence::SubgridTurbulence>(std::move(stats));
   std::vector<std::int64_t> ids;
   ids.reserve(stones.size());
   for (const auto& st : stones) ids.push_back(st.id);
@@ -147,6 +154,17 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
     fs.boundary.face[2 * a + 1] = fluid::FaceBc{c > 0.0   ? BcType::outlet
                                                 : c < 0.0 ? BcType::inlet
                                                           : BcType::slip};
+  }
+  // turb (issue 13): with /current/turbulence the grid runs the channel's eddy viscosity
+  // kappa u* z (1 - z/H) with the walk's u*, the walk its sub-grid part
+  // (coupling/turbulence/subgrid.hpp).
+  if (s.turbulence.enabled()) {
+    fs.eddy_viscosity = fluid::EddyViscosity::channel;
+    fs.friction_velocity = s.turbulence.friction_velocity > 0.0
+                               ? s.turbulence.friction_velocity
+                               : coupling::turbulence::log_law_friction_velocity(
+                                     fluid::Current(s.current, s.water.depth).depth_mean(),
+                                     s.water.depth, s.current.bed_roughness);
   }
   fs.boundary.face[4] = fluid::FaceBc{fluid::BcType::wall_function};
   fs.boundary.face[4].roughness = s.current.bed_roughness;
