@@ -102,8 +102,8 @@ std::vector<Column> columns_of(const OrderedJson& rows, Table table) {
   std::vector<Column> cols;
   for (const auto& row : rows) {
     for (const auto& [key, v] : row.items()) {
-      auto it =
-          std::find_if(cols.begin(), cols.end(), [&k = key](const Column& c) { return c.key == k; });
+      auto it = std::find_if(cols.begin(), cols.end(),
+                             [&k = key](const Column& c) { return c.key == k; });
       if (it == cols.end()) {
         const Field* f = find_field(key);
         Shape shape = f ? f->shape : Shape::scalar;
