@@ -14,16 +14,6 @@ namespace riprap::render {
 
 namespace {
 
-analysis::PlacementSpec spec_of(const RunData& r) {
-  analysis::PlacementSpec spec;
-  spec.area = r.design_area;
-  spec.thickness = r.design_thickness;
-  spec.porosity = r.design_porosity;
-  spec.cell_size = r.design_map_cell_size;
-  spec.current_direction_deg = r.direction_deg;
-  return spec;
-}
-
 std::string layer_title(const analysis::Placement& p, double thickness, std::size_t k,
                         std::size_t n) {
   std::string t = fmt::format("After throw {} of {}: ", k + 1, n);
@@ -43,7 +33,7 @@ void campaign_figures(const RunData& r, const std::filesystem::path& folder, con
   const auto& c = run["campaign"];
   const auto& throws = c["throws"];
   const std::size_t n = throws.size();
-  const analysis::PlacementSpec spec = spec_of(r);
+  const analysis::PlacementSpec spec = placement_spec_of(r);
   FigureOptions small = o;
   small.width = std::max(480, o.width / 2);
   for (std::size_t k = 0; k < n; ++k) {

@@ -58,13 +58,18 @@ void add_polygon(vtkChartXY* chart, const analysis::Polygon& poly) {
 
 }  // namespace
 
-analysis::Placement placement_of(const RunData& r) {
+analysis::PlacementSpec placement_spec_of(const RunData& r) {
   analysis::PlacementSpec spec;
   spec.area = r.design_area;
   spec.thickness = r.design_thickness;
   spec.porosity = r.design_porosity;
   spec.cell_size = r.design_map_cell_size;
   spec.current_direction_deg = r.direction_deg;
+  return spec;
+}
+
+analysis::Placement placement_of(const RunData& r) {
+  const analysis::PlacementSpec spec = placement_spec_of(r);
   std::vector<analysis::DepositStone> st;
   st.reserve(r.stones.size());
   for (const StoneRecord& s : r.stones) {

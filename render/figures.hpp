@@ -56,6 +56,8 @@ void deposit_profile(const RunData& r, const std::filesystem::path& png,
 void settling_vs_current(const std::vector<RunData>& runs, const std::filesystem::path& png,
                          const FigureOptions& o = {});
 
+/// The run's design as analysis takes it (area, thickness, porosity, map cell, current direction).
+analysis::PlacementSpec placement_spec_of(const RunData& r);
 /// Placement quality of the run's resting stones against its design (analysis/placement.hpp),
 /// from the summary (the same numbers as summary.json run.placement). Needs a design area.
 analysis::Placement placement_of(const RunData& r);

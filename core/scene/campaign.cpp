@@ -22,14 +22,7 @@ namespace {
 // A plan point [x, y], or none when the key is not given (the caller reports the missing keys
 // after reading the given ones, so that an error names the key at fault).
 std::optional<std::array<double, 2>> plan_point(const ObjectReader& r, const std::string& key) {
-  schema_hint(
-      r.ptr(key),
-      {{"type", "array"},
-       {"items",
-        {{"type", "number"}, {"minimum", -limits::kCoordinate}, {"maximum", limits::kCoordinate}}},
-       {"minItems", 2},
-       {"maxItems", 2},
-       {"description", "a plan point [x, y] [m]"}});
+  schema_hint(r.ptr(key), point_schema("a plan point [x, y] [m]"));
   if (!r.given(key)) return std::nullopt;
   const Json& p = r.at(key);
   if (!p.is_array() || p.size() != 2)
@@ -182,17 +175,7 @@ void read_campaign(const ObjectReader& top, Scene& s) {
     }
   } else {
     schema_hint(r.ptr("points"),
-                {{"type", "array"},
-                 {"minItems", 1},
-                 {"items",
-                  {{"type", "array"},
-                   {"items",
-                    {{"type", "number"},
-                     {"minimum", -limits::kCoordinate},
-                     {"maximum", limits::kCoordinate}}},
-                   {"minItems", 2},
-                   {"maxItems", 2}}},
-                 {"description", "release points [x, y] [m] in the order thrown"}});
+                point_list_schema(1, "release points [x, y] [m] in the order thrown"));
     if (!r.given("points")) r.missing("points");
     const Json& pts = r.at("points");
     if (!pts.is_array() || pts.empty() || pts.size() > 1000)

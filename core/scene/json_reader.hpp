@@ -149,6 +149,25 @@ class SchemaTrace {
 inline void schema_hint(const std::string& pointer, Json schema) {
   SchemaTrace::report(pointer, std::move(schema));
 }
+/// JSON schema of a plan point [x, y] [m] within limits::kCoordinate (with a description when
+/// one is given).
+inline Json point_schema(const std::string& description = "") {
+  Json j = {
+      {"type", "array"},
+      {"items",
+       {{"type", "number"}, {"minimum", -limits::kCoordinate}, {"maximum", limits::kCoordinate}}},
+      {"minItems", 2},
+      {"maxItems", 2}};
+  if (!description.empty()) j["description"] = description;
+  return j;
+}
+/// JSON schema of a list of at least min_items plan points [x, y] [m].
+inline Json point_list_schema(int min_items, const std::string& description) {
+  return {{"type", "array"},
+          {"minItems", min_items},
+          {"items", point_schema()},
+          {"description", description}};
+}
 /// A schema the value may satisfy instead of what the getters report (e.g. "auto" for
 /// time.end). No-op unless a SchemaTrace is active.
 inline void schema_alternative(const std::string& pointer, Json schema) {

@@ -326,17 +326,7 @@ void read_design(const ObjectReader& top, Scene& s) {
   s.design.thickness = r.number("thickness", 0.0, Range{0.0, 100.0, true, true, "m"});
   s.design.porosity = r.number("porosity", 0.4, Range{0.0, 0.9, false, true, ""});
   s.design.map_cell_size = r.number("map_cell_size", 0.0, Range{0.0, 100.0, false, false, "m"});
-  schema_hint(r.ptr("area"), {{"type", "array"},
-                              {"minItems", 3},
-                              {"items",
-                               {{"type", "array"},
-                                {"items",
-                                 {{"type", "number"},
-                                  {"minimum", -limits::kCoordinate},
-                                  {"maximum", limits::kCoordinate}}},
-                                {"minItems", 2},
-                                {"maxItems", 2}}},
-                              {"description", "a polygon of [x, y] points [m]"}});
+  schema_hint(r.ptr("area"), point_list_schema(3, "a polygon of [x, y] points [m]"));
   if (!r.given("area")) return;
   const Json& a = r.at("area");
   const std::string ptr = r.ptr("area");
