@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "shared_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -95,23 +97,29 @@ std::string tag_balance(const std::string& html) {
   return stack.empty() ? "" : "unclosed <" + stack.back() + ">";
 }
 
-// Each test runs the sample into a folder of its own (ctest runs the tests in parallel).
+// The tests share one run of the sample (shared_run.hpp: the first to start runs it, the others
+// wait and read it); a test that changes files works on its own copy, named after the test.
 class Report : public ::testing::Test {
  protected:
   void SetUp() override {
-    fs::create_directories(kArtifacts);
-    dir_ = kArtifacts / (std::string("report-") +
-                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    rc_ = run(std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
-              "/samples/paper-2.00.json --out " + dir_.string() + " -q");
+    run_ = riprap::test::shared_run(kArtifacts, "report-paper-2.00",
+                                    std::string(RIPRAP_SOURCE_DIR) + "/samples/paper-2.00.json");
+    rc_ = run_.result.code;
+    dir_ = run_.dir;
   }
+  /// A private copy of the run for a test that rewrites its files.
+  fs::path own_copy() const {
+    return riprap::test::copy_run(
+        run_, kArtifacts / (std::string("report-") +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  }
+  riprap::test::SharedRun run_;
   fs::path dir_;
   int rc_ = -1;
 };
 
 TEST_F(Report, IsValidHtmlWithEveryFigureAndNoPlaceholder) {
-  ASSERT_EQ(rc_, 0);
+  ASSERT_EQ(rc_, 0) << run_.result.output;
   const std::string html = slurp(dir_ / "report.html");
   ASSERT_FALSE(html.empty());
   EXPECT_EQ(html.find("{{"), std::string::npos);
@@ -146,7 +154,8 @@ TEST(ReportHtml, TagCheckerCatchesAnUnclosedTag) {
 }
 
 TEST_F(Report, ReportCommandRebuildsTheSameReportWithoutRerunning) {
-  ASSERT_EQ(rc_, 0);
+  ASSERT_EQ(rc_, 0) << run_.result.output;
+  dir_ = own_copy();
   const std::string before = slurp(dir_ / "report.html");
   const auto results = fs::last_write_time(dir_ / "results.h5");
   fs::remove(dir_ / "report.html");
@@ -156,7 +165,8 @@ TEST_F(Report, ReportCommandRebuildsTheSameReportWithoutRerunning) {
 }
 
 TEST_F(Report, SeveralRunsGiveAComparison) {
-  ASSERT_EQ(rc_, 0);
+  ASSERT_EQ(rc_, 0) << run_.result.output;
+  dir_ = own_copy();  // `report A B --out C` rebuilds A's own report too
   const fs::path slow = dir_.string() + "-speed-1.0";
   fs::remove_all(slow);
   ASSERT_EQ(run(std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
@@ -178,7 +188,7 @@ TEST_F(Report, SeveralRunsGiveAComparison) {
 }
 
 TEST_F(Report, OpensInHeadlessChromiumWithEveryImageLoaded) {
-  ASSERT_EQ(rc_, 0);
+  ASSERT_EQ(rc_, 0) << run_.result.output;
   const char* chromium = "/usr/bin/chromium";
   if (!fs::exists(chromium)) {
     GTEST_SKIP() << "\n\n*** Chromium not installed (Debian package `chromium`, installed by "
@@ -191,7 +201,7 @@ TEST_F(Report, OpensInHeadlessChromiumWithEveryImageLoaded) {
       "const bad=im.filter(i=>!i.complete||i.naturalWidth===0).length;"
       "document.title='IMAGES '+im.length+' BROKEN '+bad;});</script>";
   html.insert(html.rfind("</body>"), probe);
-  const fs::path probed = dir_ / "report-probe.html";
+  const fs::path probed = kArtifacts / "report-probe.html";  // not in the shared run
   std::ofstream(probed) << html;
   const std::string flags =
       " --headless --no-sandbox --disable-gpu --hide-scrollbars --virtual-time-budget=3000 ";
