@@ -78,6 +78,7 @@ std::optional<double> design_share(const Json& s) {
 }  // namespace
 
 std::vector<Rung> default_ladder(const SceneFacts& f) {
+  if (f.two_way) return two_way_ladder(f);
   std::vector<Rung> l;
   const std::string dem_step = "DEM contact step (fixed, x Rayleigh time of the smallest stone)";
   const std::string ref = "reference";
@@ -142,29 +143,93 @@ std::vector<Rung> default_ladder(const SceneFacts& f) {
     l.push_back(rung("sleep-off", "contacts", "sleeping of resting stones (contact.sleep)", "off",
                      {"contact.sleep=false"}, ref));
   }
-  if (f.two_way && f.cell_size_auto > 0.0) {
-    const std::string tw = "two-way";
-    const std::string cell = "two-way fluid cell size (fluid.cell_size)";
-    Rung fine =
-        rung("two-way-fine", tw, "reference", fmt::format("cell {} m", g(0.7 * f.cell_size_auto)),
-             {"fluid.coupling=two_way", "fluid.cell_size=" + g(0.7 * f.cell_size_auto)}, "");
-    fine.note = "two-way reference: 0.7 x the automatic cell";
-    l.push_back(fine);
-    l.push_back(rung("two-way-auto", tw, cell, fmt::format("auto ({} m)", g(f.cell_size_auto)),
-                     {"fluid.coupling=two_way"}, "two-way-fine"));
-    l.push_back(rung("two-way-coarse", tw, cell, fmt::format("{} m", g(1.5 * f.cell_size_auto)),
-                     {"fluid.coupling=two_way", "fluid.cell_size=" + g(1.5 * f.cell_size_auto)},
-                     "two-way-fine"));
-    l.push_back(rung("two-way-oseen", tw, "two-way drag correction (fluid.slip_correction)",
-                     "oseen", {"fluid.coupling=two_way", "fluid.slip_correction=oseen"},
-                     "two-way-fine"));
-    Rung ow =
-        rung("one-way-vs-two-way", tw, "coupling", "one-way (the auto run)", {}, "two-way-fine");
-    ow.same_run_as = "auto";
-    ow.note = "the auto (one-way) run against the two-way reference";
-    l.push_back(ow);
-  }
+  // Every rung pins the coupling: what fluid.coupling "auto" picks is not this ladder's knob.
+  for (auto& r : l) r.sets.insert(r.sets.begin(), "fluid.coupling=one_way");
   return l;
+}
+
+std::vector<Rung> two_way_ladder(const SceneFacts& f) {
+  if (!(f.cell_size_auto > 0.0) || !(f.dt_max > 0.0))
+    throw std::invalid_argument("two_way_ladder: the automatic cell size and dt_max are needed");
+  const std::string tw = "two-way", ref = "two-way-reference", one = "one-way";
+  const std::vector<std::string> base{"fluid.coupling=two_way", "output.vtk=false",
+                                      "output.hdf5=false"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> s = base;
+    s.insert(s.end(), extra.begin(), extra.end());
+    return s;
+  };
+  const double a = f.cell_size_auto;
+  std::vector<Rung> l;
+  // The finest setting affordable here: half the automatic cell (8 x the cells) and half the
+  // fluid step bound.
+  Rung r = rung(ref, tw, "reference", "finest",
+                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.5 * f.dt_max)}), "");
+  r.note = fmt::format("cell 0.5 x auto = {} m, fluid step bound dt_max {} s", g(0.5 * a),
+                       g(0.5 * f.dt_max));
+  l.push_back(r);
+  Rung au = rung("two-way-auto", tw, "auto", fmt::format("scene as given (cell {} m)", g(a)),
+                 with({}), ref);
+  au.is_auto = true;
+  au.note = "two-way with the scene's own (automatic) fluid settings";
+  l.push_back(au);
+  Rung n = rung("two-way-seed-2", tw, "realisation (seed)", "seed 2", with({"seed=2"}), ref);
+  n.noise = true;
+  n.note = "another packing of the same load: the spread of the answer itself";
+  l.push_back(n);
+  const std::string cell = "fluid cell size (fluid.cell_size, x the automatic cell)";
+  for (double k : {0.5, 0.7, 1.41, 2.0}) {
+    Rung c = rung(fmt::format("cell-{}", k), tw, cell, fmt::format("{} x = {} m", k, g(k * a)),
+                  with({"fluid.cell_size=" + g(k * a)}), ref);
+    if (k == 0.5)
+      c.note = "the reference's cell at the scene's dt_max: the step's share of the error";
+    l.push_back(c);
+  }
+  const std::string step = "fluid step bound (fluid.dt_max; the step is min(CFL 0.8, dt_max))";
+  for (double k : {2.0, 0.5}) {
+    const double dt = std::min(0.1, k * f.dt_max);  // 0.1 s: the key's upper bound
+    l.push_back(rung(fmt::format("dt-max-{}", g(dt)), tw, step, g(dt) + " s",
+                     with({"fluid.dt_max=" + g(dt)}), ref));
+  }
+  l.push_back(rung("mapping-centre", tw, "solid-to-grid mapping (fluid.mapping)", "centre cell",
+                   with({"fluid.mapping=centre"}), ref));
+  l.push_back(rung("slip-oseen", tw, "undisturbed-velocity correction (fluid.slip_correction)",
+                   "oseen", with({"fluid.slip_correction=oseen"}), ref));
+  // Convergence, from runs above (no run of their own): the two finest cells against each
+  // other, and the step's effect at the automatic cell.
+  const std::string conv = "convergence (two runs of the ladder compared)";
+  Rung c1 = rung("conv-cell-0.7-vs-0.5", tw, conv, "cell 0.7 x against 0.5 x", {}, "cell-0.5");
+  c1.same_run_as = "cell-0.7";
+  c1.note = "the two finest cells, both at the scene's dt_max";
+  l.push_back(c1);
+  Rung c2 = rung("conv-dt-at-auto-cell", tw, conv,
+                 fmt::format("dt_max {} s against {} s", g(f.dt_max), g(0.5 * f.dt_max)), {},
+                 fmt::format("dt-max-{}", g(0.5 * f.dt_max)));
+  c2.same_run_as = "two-way-auto";
+  c2.note = "the step's effect at the automatic cell";
+  l.push_back(c2);
+  for (auto& q : l) q.companion = one;
+  Rung o = rung(one, "contacts", "coupling (fluid.coupling)", "one-way, contacts",
+                {"fluid.coupling=one_way", "output.vtk=false", "output.hdf5=false"}, ref);
+  o.note = "the prescribed current, no cloud: the evidence for two-way";
+  l.push_back(o);
+  return l;
+}
+
+TimeMeasure time_measure(const SceneFacts& f) {
+  return f.two_way ? TimeMeasure::cpu : TimeMeasure::wall;
+}
+
+void resolve_times(std::vector<Result>& results, TimeMeasure m) {
+  for (auto& r : results) {
+    r.companion_cpu_s = 0.0;
+    r.time_s = m == TimeMeasure::wall ? r.wall_s : r.cpu_s;
+    if (m != TimeMeasure::cpu || r.rung.companion.empty()) continue;
+    for (const auto& c : results)
+      if (c.rung.name == r.rung.companion && c.ran && !c.failed) r.companion_cpu_s = c.cpu_s;
+    // A run cheaper than its own companion cannot be: keep a tenth of it rather than <= 0.
+    r.time_s = std::max(r.cpu_s - r.companion_cpu_s, 0.1 * r.cpu_s);
+  }
 }
 
 double wasserstein1(std::vector<double> a, std::vector<double> b) {
@@ -236,8 +301,8 @@ std::vector<std::size_t> pareto_front(const std::vector<Result>& results) {
     for (std::size_t j = 0; j < results.size() && !dominated; ++j) {
       const auto& rj = results[j];
       if (j == i || !rj.error || rj.rung.noise || !rj.rung.same_run_as.empty()) continue;
-      const bool no_worse = rj.wall_s <= ri.wall_s && rj.error->drift_err <= ri.error->drift_err;
-      const bool better = rj.wall_s < ri.wall_s || rj.error->drift_err < ri.error->drift_err;
+      const bool no_worse = rj.time_s <= ri.time_s && rj.error->drift_err <= ri.error->drift_err;
+      const bool better = rj.time_s < ri.time_s || rj.error->drift_err < ri.error->drift_err;
       dominated = no_worse && better;
     }
     if (!dominated) front.push_back(i);
@@ -249,9 +314,10 @@ long cheapest_within_target(const std::vector<Result>& results, const std::strin
   long best = -1;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    if (!r.error || !r.error->within_target() || r.rung.noise) continue;
+    if (!r.error || !r.error->within_target() || r.rung.noise || !r.rung.same_run_as.empty())
+      continue;
     if (r.rung.knob != knob && !r.rung.is_auto) continue;
-    if (best < 0 || r.wall_s < results[static_cast<std::size_t>(best)].wall_s)
+    if (best < 0 || r.time_s < results[static_cast<std::size_t>(best)].time_s)
       best = static_cast<long>(i);
   }
   return best;

@@ -31,6 +31,10 @@ struct Rung {
   bool is_auto = false;           ///< the scene as given: what `auto` picks
   bool noise = false;             ///< a different realisation (seed), not a setting
   std::string note;               ///< shown in the table
+  /// The rung whose run is the one-way companion this run includes (a two-way `riprap run`
+  /// also runs the scene one-way for summary.json landing_shift): its CPU time is subtracted
+  /// from this rung's, so the time compared is the setting's own.
+  std::string companion;
 };
 
 /// Scene facts the ladder is sized from (scene/scene.hpp, dem/contact_law.hpp).
@@ -41,12 +45,29 @@ struct SceneFacts {
   double rayleigh_min = 0.0;    ///< Rayleigh time of the smallest stone [s]
   double youngs_modulus = 0.0;  ///< material.youngs_modulus [Pa]
   double cell_size_auto = 0.0;  ///< two-way grid cell of fluid.cell_size "auto" [m]
-  bool two_way = false;         ///< include the two-way tier
+  double dt_max = 0.05;         ///< the scene's fluid.dt_max [s]
+  bool two_way = false;         ///< the two-way ladder instead of the one-way one
 };
 
-/// The default ladder of a scene. The reference of the contact tier is the finest setting:
-/// DEM step 0.05 x Rayleigh time, fluid load at every contact substep, outer step 2.5 ms.
+/// The default ladder of a scene: the two-way ladder when `f.two_way`, else the one-way one
+/// (contacts and point particles, every rung pinned to fluid.coupling=one_way). The reference
+/// of the contact tier is the finest setting: DEM step 0.05 x Rayleigh time, fluid load at
+/// every contact substep, outer step 2.5 ms.
 std::vector<Rung> default_ladder(const SceneFacts& f);
+
+/// The two-way ladder (bench_ladder --two-way; docs/two_way.md "Run time against error"):
+/// fluid cell size 0.5, 0.7, 1, 1.41 and 2 x the automatic cell, fluid step bound
+/// (fluid.dt_max) x 2 and / 2, centre-cell mapping, the Oseen slip correction, another seed, and
+/// one-way with contacts, all against the reference: cell 0.5 x auto and dt_max / 2. Every
+/// rung pins fluid.coupling and turns the VTK and HDF5 output off (output changes no result;
+/// the flow fields of the fine grids would dominate the time). Their time is CPU time.
+std::vector<Rung> two_way_ladder(const SceneFacts& f);
+
+/// The time a ladder compares, per rung: the wall time of the run (one-way ladder, runs one at a
+/// time on an idle machine) or its CPU time, user + system, minus its companion's (two-way
+/// ladder: runs single-threaded and niced beside other work, where wall time means little).
+enum class TimeMeasure { wall, cpu };
+TimeMeasure time_measure(const SceneFacts& f);
 
 /// 1-D Wasserstein distance W1 = integral over u in (0,1) of |F^-1(u) - G^-1(u)| between the
 /// empirical distributions of two samples (Villani 2009, remark 2.19; for 1-D distributions
@@ -91,11 +112,17 @@ struct Result {
   bool failed = false;  ///< the run exited non-zero (message in `failure`)
   std::string failure;
   double wall_s = 0.0, cpu_s = 0.0;
+  double time_s = 0.0;           ///< what the ladder compares (time_measure); set by resolve_times
+  double companion_cpu_s = 0.0;  ///< subtracted from cpu_s (Rung::companion)
   Json summary;
   std::optional<RunError> error;
 };
 
-/// Indices of the results on the Pareto front of (wall time, max class mean-drift error):
+/// Sets every result's time_s: wall_s, or cpu_s minus the CPU time of its companion rung (when
+/// that rung ran; else cpu_s, and companion_cpu_s stays 0).
+void resolve_times(std::vector<Result>& results, TimeMeasure m);
+
+/// Indices of the results on the Pareto front of (time_s, max class mean-drift error):
 /// no other result is both faster and more accurate. Only results with an error count.
 std::vector<std::size_t> pareto_front(const std::vector<Result>& results);
 

@@ -1,7 +1,10 @@
 // The ladder's error metrics against answers worked out by hand, and its page from a tiny scene
 // run through the real program (bench_ladder --all on a few stones).
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -97,7 +100,7 @@ Result result(const std::string& name, const std::string& knob, double wall, dou
   r.rung.knob = knob;
   r.rung.reference = "ref";
   r.ran = true;
-  r.wall_s = wall;
+  r.wall_s = r.time_s = wall;
   r.error = RunError{};
   r.error->drift_err = drift;
   return r;
@@ -138,6 +141,91 @@ TEST(Ladder, DefaultLadderHasAReferenceFinerThanEveryRung) {
     }
   }
   EXPECT_EQ(autos, 1);
+  // Every rung pins the coupling (fluid.coupling auto is not this ladder's knob).
+  for (const auto& r : l)
+    EXPECT_NE(std::find(r.sets.begin(), r.sets.end(), "fluid.coupling=one_way"), r.sets.end())
+        << r.name;
+}
+
+std::optional<double> set_value(const Rung& r, const std::string& key) {
+  for (const auto& s : r.sets)
+    if (s.rfind(key + "=", 0) == 0) return std::stod(s.substr(key.size() + 1));
+  return std::nullopt;
+}
+
+TEST(Ladder, TwoWayLadderHasAReferenceFinerThanEveryRungAndPinsTheCoupling) {
+  SceneFacts f;
+  f.two_way = true;
+  f.cell_size_auto = 0.4;
+  f.dt_max = 0.05;
+  const auto l = default_ladder(f);
+  ASSERT_GE(l.size(), 10u);
+  EXPECT_EQ(l[0].name, "two-way-reference");
+  EXPECT_TRUE(l[0].reference.empty());
+  const double h_ref = set_value(l[0], "fluid.cell_size").value();
+  const double dt_ref = set_value(l[0], "fluid.dt_max").value();
+  EXPECT_DOUBLE_EQ(h_ref, 0.2);
+  EXPECT_DOUBLE_EQ(dt_ref, 0.025);
+  int autos = 0, one_way = 0, cells = 0;
+  std::vector<double> hs;
+  for (const auto& r : l) {
+    autos += r.is_auto ? 1 : 0;
+    if (!r.same_run_as.empty()) {  // compares two runs of the ladder, runs nothing itself
+      EXPECT_TRUE(r.sets.empty()) << r.name;
+      continue;
+    }
+    const bool tw = std::count(r.sets.begin(), r.sets.end(), "fluid.coupling=two_way") == 1;
+    const bool ow = std::count(r.sets.begin(), r.sets.end(), "fluid.coupling=one_way") == 1;
+    EXPECT_TRUE(tw != ow) << r.name << ": the coupling pinned exactly once";
+    if (r.name != "two-way-reference") {
+      EXPECT_EQ(r.reference, "two-way-reference") << r.name;
+    }
+    // Never finer than the reference in either knob.
+    EXPECT_GE(set_value(r, "fluid.cell_size").value_or(f.cell_size_auto), h_ref) << r.name;
+    EXPECT_GE(set_value(r, "fluid.dt_max").value_or(f.dt_max), dt_ref) << r.name;
+    EXPECT_NE(std::find(r.sets.begin(), r.sets.end(), "output.vtk=false"), r.sets.end());
+    if (ow) {
+      ++one_way;
+      EXPECT_TRUE(r.companion.empty());
+    } else {
+      EXPECT_EQ(r.companion, "one-way") << r.name;
+    }
+    if (r.knob.rfind("fluid cell size", 0) == 0) {
+      ++cells;
+      hs.push_back(set_value(r, "fluid.cell_size").value());
+    }
+  }
+  EXPECT_EQ(autos, 1);
+  EXPECT_EQ(one_way, 1);
+  EXPECT_EQ(cells, 4);
+  // About 2 x coarser and 2 x finer than auto.
+  EXPECT_DOUBLE_EQ(*std::min_element(hs.begin(), hs.end()), 0.5 * f.cell_size_auto);
+  EXPECT_DOUBLE_EQ(*std::max_element(hs.begin(), hs.end()), 2.0 * f.cell_size_auto);
+}
+
+TEST(Ladder, TwoWayTimeIsCpuTimeLessTheOneWayCompanion) {
+  std::vector<Result> rs(3);
+  rs[0].rung.name = "one-way";
+  rs[1].rung.name = "two-way-auto";
+  rs[1].rung.companion = "one-way";
+  rs[2].rung.name = "cell-2";
+  rs[2].rung.companion = "one-way";
+  for (auto& r : rs) r.ran = true;
+  rs[0].cpu_s = 4.0;
+  rs[0].wall_s = 9.0;
+  rs[1].cpu_s = 30.0;
+  rs[1].wall_s = 70.0;
+  rs[2].cpu_s = 5.0;  // cheaper than its companion: noise, a tenth of its own is kept
+  resolve_times(rs, TimeMeasure::cpu);
+  EXPECT_DOUBLE_EQ(rs[0].time_s, 4.0);
+  EXPECT_DOUBLE_EQ(rs[1].time_s, 26.0);
+  EXPECT_DOUBLE_EQ(rs[1].companion_cpu_s, 4.0);
+  EXPECT_DOUBLE_EQ(rs[2].time_s, 1.0);
+  rs[0].failed = true;  // no companion measured: the whole run's CPU time
+  resolve_times(rs, TimeMeasure::cpu);
+  EXPECT_DOUBLE_EQ(rs[1].time_s, 30.0);
+  resolve_times(rs, TimeMeasure::wall);
+  EXPECT_DOUBLE_EQ(rs[1].time_s, 70.0);
 }
 
 std::string read(const std::filesystem::path& f) {
@@ -205,6 +293,96 @@ TEST(Ladder, ProgramRunsATinySceneAndWritesThePage) {
                             out.string() + " > " + (out.string() + ".log2") + " 2>&1";
   ASSERT_EQ(std::system(again.c_str()), 0);
   EXPECT_NE(read(out.string() + ".log2").find("every rung is cached"), std::string::npos);
+}
+
+// The two-way ladder through the real program on the tiny scene: every rung ran on the grid it
+// asked for, the one-way rung is the two-way runs' own companion (its class means are the
+// reference's summary.json landing_shift one-way means), and its CPU time is what is subtracted.
+TEST(Ladder, ProgramRunsTheTwoWayLadderOnATinyScene) {
+  const auto out = std::filesystem::path(testing::TempDir()) / "riprap-ladder-two-way-test";
+  std::filesystem::remove_all(out);
+  const std::string scene = std::string(RIPRAP_SOURCE_DIR) + "/bench/ladder/tiny.json";
+  const std::string cmd = std::string(RIPRAP_BENCH_LADDER) + " " + scene + " --out " +
+                          out.string() + " --two-way --all > " + (out.string() + ".log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(out.string() + ".log");
+  const Json j = Json::parse(read(out / "ladder.json"));
+  EXPECT_EQ(j["time_measure"], "cpu");
+  const double h_auto = j["cell_size_auto"].get<double>();
+  EXPECT_DOUBLE_EQ(h_auto, 0.5);  // max(2 d50, (V / 60000)^(1/3)) = max(0.5, 0.134) m
+  const std::string html = read(out / "ladder.html");
+  EXPECT_NE(html.find("<tr class=\"auto\">"), std::string::npos);
+  EXPECT_EQ(html.find("not run yet"), std::string::npos);
+  std::map<std::string, Json> by;
+  for (const auto& r : j["rungs"]) by[r["name"].get<std::string>()] = r;
+  ASSERT_TRUE(by.count("two-way-reference") && by.count("two-way-auto") && by.count("one-way"));
+  const auto rungs = default_ladder([] {
+    SceneFacts f;
+    f.two_way = true;
+    f.cell_size_auto = 0.5;
+    f.dt_max = 0.05;
+    return f;
+  }());
+  for (const auto& r : rungs) {
+    const Json& q = by.at(r.name);
+    ASSERT_TRUE(q["ran"].get<bool>() && !q["failed"].get<bool>()) << r.name << q.dump();
+    if (!r.same_run_as.empty()) {  // a comparison of two runs of the ladder
+      const Json a = Json::parse(read(out / "rungs" / r.same_run_as / "summary.json"));
+      const Json b = Json::parse(read(out / "rungs" / r.reference / "summary.json"));
+      EXPECT_EQ(q["error"]["drift_error"].get<double>(), compare(a, b).drift_err) << r.name;
+      EXPECT_FALSE(q["pareto"].get<bool>()) << r.name;
+      continue;
+    }
+    const Json s = Json::parse(read(out / "rungs" / r.name / "summary.json"));
+    const std::string coupling = s["run"]["fidelity"]["coupling"].get<std::string>();
+    if (r.name == "one-way") {
+      EXPECT_EQ(coupling, "one_way");
+      continue;
+    }
+    EXPECT_EQ(coupling, "two_way") << r.name;
+    const Json& tw = q["two_way"];
+    // The grid fits n = round(L / h) cells into the box: L / n is within h / (2 n) of h.
+    const double h = set_value(r, "fluid.cell_size").value_or(h_auto);
+    const double n = tw["grid_cells"][0].get<double>();
+    EXPECT_NEAR(tw["cell_size"][0].get<double>(), h, 0.5 * h / n + 1e-12) << r.name;
+    EXPECT_LE(tw["dt_max"].get<double>(), set_value(r, "fluid.dt_max").value_or(0.05) * 1.000001)
+        << r.name;
+    EXPECT_DOUBLE_EQ(q["companion_cpu_s"].get<double>(), by["one-way"]["cpu_s"].get<double>());
+    EXPECT_NEAR(q["time_s"].get<double>(),
+                std::max(q["cpu_s"].get<double>() - by["one-way"]["cpu_s"].get<double>(),
+                         0.1 * q["cpu_s"].get<double>()),
+                1e-12);
+  }
+  EXPECT_EQ(by["two-way-reference"]["error"]["drift_error"].get<double>(), 0.0);
+  // summary.json says which grid settings were automatic: auto's cell is, the reference's is
+  // the scene's (set), and a one-way run lists no grid settings; every run names its coupling.
+  auto auto_entry = [&](const std::string& rung, const std::string& key) {
+    const Json s = Json::parse(read(out / "rungs" / rung / "summary.json"));
+    for (const auto& e : s["run"]["time_stepping"]["auto"]["settings"])
+      if (e["key"] == key) return e;
+    return Json();
+  };
+  EXPECT_TRUE(auto_entry("two-way-auto", "/fluid/cell_size")["automatic"].get<bool>());
+  EXPECT_FALSE(auto_entry("two-way-reference", "/fluid/cell_size")["automatic"].get<bool>());
+  EXPECT_DOUBLE_EQ(auto_entry("two-way-reference", "/fluid/cell_size")["value"].get<double>(),
+                   0.25);
+  EXPECT_TRUE(auto_entry("one-way", "/fluid/cell_size").is_null());
+  EXPECT_EQ(auto_entry("two-way-auto", "/fluid/coupling")["value"], "two_way");
+  EXPECT_EQ(auto_entry("one-way", "/fluid/coupling")["value"], "one_way");
+  EXPECT_FALSE(auto_entry("one-way", "/fluid/coupling")["automatic"].get<bool>());
+  // The one-way rung against the two-way reference: per class, its mean drift minus the
+  // reference's is minus the reference's own landing_shift (two-way minus one-way companion).
+  const Json ref = Json::parse(read(out / "rungs" / "two-way-reference" / "summary.json"));
+  const Json& ow = by["one-way"]["error"]["classes"];
+  ASSERT_EQ(ow.size(), 2u);
+  for (std::size_t c = 0; c < ow.size(); ++c) {
+    const Json& ls = ref["landing_shift"]["classes"][c];
+    ASSERT_EQ(ls["landed_one_way"], ls["landed_two_way"]);  // all 3 land in both
+    const double shift_x = ls["landing_shift"][0].get<double>();
+    EXPECT_NEAR(ow[c]["drift_x_mean"].get<double>() - ow[c]["drift_x_mean_reference"].get<double>(),
+                -shift_x, 1e-9)
+        << c;
+    EXPECT_GT(std::abs(shift_x), 1e-3) << "the cloud changes the landing at all";
+  }
 }
 
 }  // namespace

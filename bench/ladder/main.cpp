@@ -9,7 +9,9 @@
 //   bench_ladder SCENE --out DIR --rung NAME  run (or re-run) that rung
 //   bench_ladder SCENE --out DIR --list       list the rungs and what is cached
 //   bench_ladder SCENE --out DIR --page       only write the page
-// Options: --set KEY=VALUE (on every rung, e.g. a design area), --two-way (add the two-way tier),
+// Options: --set KEY=VALUE (on every rung, e.g. a design area), --two-way (the two-way ladder
+// instead: bench/ladder/ladder.hpp two_way_ladder; its time is CPU time, so run it with
+// OMP_NUM_THREADS=1),
 // --max-seconds S (a rung whose run takes longer is stopped and recorded as failed),
 // --budget S (run rungs not yet cached for about S seconds in all: for a time-limited slot),
 // --riprap PATH (default: the riprap of this build).
@@ -70,6 +72,7 @@ ladder::SceneFacts scene_facts(const fs::path& scene, const std::vector<std::str
     tw_sets.push_back("fluid.coupling=two_way");
     const scene::Scene t = scene::load_scene_file(scene, tw_sets);
     f.cell_size_auto = scene::make_two_way_setup(t, scene::make_stones(t)).fluid.grid.cell_size;
+    f.dt_max = t.fluid.dt_max;
     f.two_way = true;
   }
   return f;
@@ -213,7 +216,8 @@ bool run_rung(const Options& o, const ladder::Rung& r, double limit, bool discar
   return true;
 }
 
-std::vector<ladder::Result> collect(const Options& o, const std::vector<ladder::Rung>& rungs) {
+std::vector<ladder::Result> collect(const Options& o, const std::vector<ladder::Rung>& rungs,
+                                    ladder::TimeMeasure measure) {
   std::vector<ladder::Result> rs;
   for (const auto& r : rungs) {
     ladder::Result res;
@@ -242,6 +246,7 @@ std::vector<ladder::Result> collect(const Options& o, const std::vector<ladder::
       if (q.rung.name == ref && q.ran && !q.failed)
         res.error = ladder::compare(res.summary, q.summary);
   }
+  ladder::resolve_times(rs, measure);
   return rs;
 }
 
@@ -260,7 +265,9 @@ int main(int argc, char** argv) {
   app.add_flag("--all", all, "run every rung not yet cached");
   app.add_flag("--list", list, "list the rungs and their cache state");
   app.add_flag("--page", page_only, "only write the page from the cache");
-  app.add_flag("--two-way", two_way, "add the two-way tier (cell size, drag correction)");
+  app.add_flag("--two-way", two_way,
+               "the two-way ladder (fluid cell size, step bound, mapping, slip correction, "
+               "one-way) instead of the one-way one");
   app.add_option("--riprap", o.riprap, "the riprap program");
   app.add_option("--budget", o.budget,
                  "run rungs not yet cached for at most about this many seconds in all");
@@ -308,7 +315,7 @@ int main(int argc, char** argv) {
       }
       if (todo.empty()) std::cout << "bench_ladder: every rung is cached\n";
     }
-    const auto results = collect(o, rungs);
+    const auto results = collect(o, rungs, ladder::time_measure(facts));
     ladder::write_page(facts, results, o.out);
     std::size_t left = 0;
     for (const auto& r : results) left += r.ran ? 0 : 1;
@@ -318,7 +325,7 @@ int main(int argc, char** argv) {
       if (!r.error) continue;
       std::cout << fmt::format(
           "  {:<22} {:7.2f} s  drift {:6.2f} %  settling {:6.2f} %  W1 {:6.2f} %{}\n", r.rung.name,
-          r.wall_s, 100.0 * r.error->drift_err, 100.0 * r.error->settling_err,
+          r.time_s, 100.0 * r.error->drift_err, 100.0 * r.error->settling_err,
           100.0 * r.error->wasserstein_rel, r.rung.is_auto ? "  <- auto" : "");
     }
     return 0;

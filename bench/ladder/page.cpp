@@ -40,9 +40,27 @@ const Result* find(const std::vector<Result>& rs, const std::string& name) {
   return nullptr;
 }
 
-double reference_wall(const std::vector<Result>& rs, const Result& r) {
+double reference_time(const std::vector<Result>& rs, const Result& r) {
   const Result* ref = find(rs, r.rung.reference.empty() ? r.rung.name : r.rung.reference);
-  return ref && ref->ran && !ref->failed ? ref->wall_s : 0.0;
+  return ref && ref->ran && !ref->failed ? ref->time_s : 0.0;
+}
+
+const Result* find_auto(const std::vector<Result>& rs) {
+  for (const auto& r : rs)
+    if (r.rung.is_auto) return &r;
+  return nullptr;
+}
+
+const Result* find_noise(const std::vector<Result>& rs) {
+  for (const auto& r : rs)
+    if (r.rung.noise) return &r;
+  return nullptr;
+}
+
+// The x axis and the table's time column.
+std::string time_title(TimeMeasure m) {
+  return m == TimeMeasure::wall ? "wall time of the run [s]"
+                                : "CPU time of the run, one thread, companion subtracted [s]";
 }
 
 std::string pct(double v) {
@@ -65,7 +83,8 @@ double metric(const RunError& e, Metric m) {
 
 // Time against error, log-log: one colour per knob, auto a large diamond, the reference a
 // square, the other realisation a cross, the Pareto front (on the drift error) a grey line.
-void pareto_figure(const std::vector<Result>& rs, Metric m, const std::filesystem::path& png) {
+void pareto_figure(const std::vector<Result>& rs, Metric m, TimeMeasure tm,
+                   const std::filesystem::path& png) {
   render::Canvas canvas(1200, 640);
   vtkNew<vtkChartXY> chart;
   canvas.context_view()->GetScene()->AddItem(chart);
@@ -74,13 +93,14 @@ void pareto_figure(const std::vector<Result>& rs, Metric m, const std::filesyste
   render::style_chart(chart,
                       m == Metric::drift ? "Run time against error: class mean drift"
                                          : "Run time against error: landing distribution",
-                      "wall time of the run [s]", y_title);
+                      time_title(tm), y_title);
   chart->SetShowLegend(true);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   std::vector<std::string> knobs;
   for (const auto& r : rs) {
     if (!r.error || r.rung.is_auto || r.rung.noise || r.rung.reference.empty()) continue;
+    if (!r.rung.same_run_as.empty()) continue;
     if (std::find(knobs.begin(), knobs.end(), r.rung.knob) == knobs.end())
       knobs.push_back(r.rung.knob);
   }
@@ -97,7 +117,7 @@ void pareto_figure(const std::vector<Result>& rs, Metric m, const std::filesyste
     for (const auto& r : rs) {
       if (!r.error || r.rung.knob != knobs[k] || r.rung.is_auto || r.rung.noise) continue;
       if (!r.rung.same_run_as.empty() || r.rung.reference.empty()) continue;
-      x.push_back(r.wall_s);
+      x.push_back(r.time_s);
       y.push_back(y_of(r));
       extend(x.back(), y.back());
     }
@@ -108,8 +128,8 @@ void pareto_figure(const std::vector<Result>& rs, Metric m, const std::filesyste
   auto single = [&](const Result& r, const render::Rgb& c, float size, const std::string& label,
                     int marker) {
     const double y = y_of(r);
-    extend(r.wall_s, y);
-    render::add_points(chart, {r.wall_s}, {y}, c, size, label, marker);
+    extend(r.time_s, y);
+    render::add_points(chart, {r.time_s}, {y}, c, size, label, marker);
   };
   for (const auto& r : rs) {
     if (!r.error) continue;
@@ -125,10 +145,10 @@ void pareto_figure(const std::vector<Result>& rs, Metric m, const std::filesyste
   if (m == Metric::drift) {
     auto front = pareto_front(rs);
     std::sort(front.begin(), front.end(),
-              [&](std::size_t a, std::size_t b) { return rs[a].wall_s < rs[b].wall_s; });
+              [&](std::size_t a, std::size_t b) { return rs[a].time_s < rs[b].time_s; });
     std::vector<double> x, y;
     for (auto i : front) {
-      x.push_back(rs[i].wall_s);
+      x.push_back(rs[i].time_s);
       y.push_back(y_of(rs[i]));
     }
     if (x.size() >= 2) render::add_line(chart, x, y, {0.6, 0.6, 0.6}, 1.5f, "Pareto front");
@@ -197,6 +217,13 @@ Json ladder_json(const SceneFacts& f, const std::vector<Result>& rs) {
   j["stones"] = f.stones;
   j["contacts"] = f.contacts;
   j["rayleigh_time_smallest_stone"] = f.rayleigh_min;
+  const TimeMeasure tm = time_measure(f);
+  j["time_measure"] = tm == TimeMeasure::wall ? "wall" : "cpu";
+  j["time_meaning"] = time_title(tm);
+  if (f.two_way) {
+    j["cell_size_auto"] = f.cell_size_auto;
+    j["dt_max"] = f.dt_max;
+  }
   j["target"] = {{"drift", kTargetDrift},
                  {"settling", kTargetSettling},
                  {"meaning",
@@ -221,8 +248,24 @@ Json ladder_json(const SceneFacts& f, const std::vector<Result>& rs) {
     if (r.ran && !r.failed) {
       q["wall_s"] = r.wall_s;
       q["cpu_s"] = r.cpu_s;
-      const double rw = reference_wall(rs, r);
-      q["time_fraction_of_reference"] = rw > 0.0 ? Json(r.wall_s / rw) : Json(nullptr);
+      if (!r.rung.companion.empty()) {
+        q["companion"] = r.rung.companion;
+        q["companion_cpu_s"] = r.companion_cpu_s;
+      }
+      q["time_s"] = r.time_s;
+      const double rw = reference_time(rs, r);
+      q["time_fraction_of_reference"] = rw > 0.0 ? Json(r.time_s / rw) : Json(nullptr);
+    }
+    // The grid the two-way run used (summary.json run.fidelity.two_way): cell, steps, the step
+    // range (dt_max binding or the CFL bound below it).
+    if (r.summary.is_object() && r.summary.contains("run") &&
+        r.summary["run"].contains("fidelity") && r.summary["run"]["fidelity"].contains("two_way")) {
+      const auto& t = r.summary["run"]["fidelity"]["two_way"];
+      Json g;
+      for (const char* k : {"cell_size", "grid_cells", "fluid_steps", "dt_min", "dt_max",
+                            "wall_seconds_fluid", "wall_seconds_dem"})
+        if (t.contains(k)) g[k] = t[k];
+      q["two_way"] = g;
     }
     q["pareto"] = std::find(front.begin(), front.end(), i) != front.end();
     q["error"] = r.error ? error_json(*r.error) : Json(nullptr);
@@ -233,6 +276,7 @@ Json ladder_json(const SceneFacts& f, const std::vector<Result>& rs) {
   std::vector<std::string> knobs;
   for (const auto& r : rs)
     if (!r.rung.is_auto && !r.rung.noise && !r.rung.reference.empty() &&
+        r.rung.same_run_as.empty() &&
         std::find(knobs.begin(), knobs.end(), r.rung.knob) == knobs.end())
       knobs.push_back(r.rung.knob);
   for (const auto& k : knobs) {
@@ -263,6 +307,30 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
   d.set("target_drift", pct(kTargetDrift));
   d.set("target_settling", pct(kTargetSettling));
   d.set("rayleigh", fmt::format("{:.4g}", f.rayleigh_min));
+  const TimeMeasure tm = time_measure(f);
+  d.set("time_title", tm == TimeMeasure::wall ? "wall [s]" : "CPU [s]");
+  d.set("time_method",
+        tm == TimeMeasure::wall
+            ? "Time is the wall time of the whole `riprap run` (HDF5 and VTK output on, the report "
+              "off) on this machine."
+            : "Time is the CPU time (user + system) of the whole `riprap run`, run with one "
+              "thread (OMP_NUM_THREADS=1, niced beside other work, where wall time means little) "
+              "and with the VTK and HDF5 output off (output changes no result), minus the CPU "
+              "time of the rung named as its companion: a two-way run also runs the scene "
+              "one-way for summary.json landing_shift, and that one-way run is the one-way rung "
+              "(for another seed, approximately).");
+  d.set("reference_method",
+        f.two_way
+            ? fmt::format("The two-way reference is the finest setting affordable here: fluid cell "
+                          "0.5 × the automatic {} m and fluid step bound dt_max {} s (half the "
+                          "scene's); its convergence shows in the rows cell-0.5 (same cell, the "
+                          "scene's dt_max) and cell-0.7.",
+                          fmt::format("{:.4g}", f.cell_size_auto),
+                          fmt::format("{:.4g}", 0.5 * f.dt_max))
+            : fmt::format("The contact-tier reference is the finest setting: fixed DEM step 0.05 "
+                          "× the Rayleigh time of the smallest stone (t<sub>R</sub> = {:.4g} s), "
+                          "fluid load at every contact substep, outer step 2.5 ms.",
+                          f.rayleigh_min));
   Data rows{Data::type::list};
   std::size_t ran = 0;
   for (std::size_t i = 0; i < rs.size(); ++i) {
@@ -285,7 +353,7 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
     row.set("class", r.rung.is_auto ? "auto" : (r.rung.reference.empty() ? "ref" : ""));
     std::string state = "not run yet";
     if (r.failed) state = "failed: " + r.failure;
-    row.set("wall", r.ran && !r.failed ? fmt::format("{:.1f}", r.wall_s) : state);
+    row.set("wall", r.ran && !r.failed ? fmt::format("{:.1f}", r.time_s) : state);
     row.set("fraction",
             q.contains("time_fraction_of_reference") && q["time_fraction_of_reference"].is_number()
                 ? fmt::format("{:.2f}", q["time_fraction_of_reference"].get<double>())
@@ -330,16 +398,16 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
 
   // Auto's verdict and the cheapest setting within target per knob.
   std::string verdict = "auto has not been compared with the reference yet.";
-  if (const Result* a = find(rs, "auto"); a && a->error) {
-    const double rw = reference_wall(rs, *a);
+  if (const Result* a = find_auto(rs); a && a->error) {
+    const double rw = reference_time(rs, *a);
     verdict = fmt::format(
         "auto (the scene's settings) is {} target: largest class error {} % on mean drift, {} % "
         "on mean settling time, in {:.1f} s{}.",
         a->error->within_target() ? "within" : "NOT within", pct(a->error->drift_err),
-        pct(a->error->settling_err), a->wall_s,
-        rw > 0.0 ? fmt::format(", {:.2f} of the reference's {:.1f} s", a->wall_s / rw, rw) : "");
+        pct(a->error->settling_err), a->time_s,
+        rw > 0.0 ? fmt::format(", {:.2f} of the reference's {:.1f} s", a->time_s / rw, rw) : "");
   }
-  if (const Result* n = find(rs, "seed-2"); n && n->error) {
+  if (const Result* n = find_noise(rs); n && n->error) {
     verdict += fmt::format(
         " Another realisation of the same load (seed 2, same settings as auto) differs from the "
         "reference by {} % on mean drift and {} % on settling time: errors below that are noise "
@@ -361,7 +429,7 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
   const std::pair<Metric, const char*> which[] = {{Metric::drift, "pareto_drift.png"},
                                                   {Metric::wasserstein, "pareto_wasserstein.png"}};
   for (const auto& [m, file] : which) {
-    pareto_figure(rs, m, figs / file);
+    pareto_figure(rs, m, tm, figs / file);
     Data fig;
     fig.set("file", std::string("figures/") + file);
     fig.set("src", "data:image/png;base64," + render::base64(read_bytes(figs / file)));
@@ -369,7 +437,7 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
                                         : "Wall time against landing-distribution distance");
     fig.set("caption",
             m == Metric::drift
-                ? "Each point is one rung: wall time of `riprap run` against the largest "
+                ? "Each point is one rung: its time (see Method) against the largest "
                   "relative error over the size classes of the mean drift x of the landed "
                   "stones. Log-log; an error of zero is drawn at 0.01 %. Grey line: the Pareto "
                   "front (no rung is both faster and more accurate); red line: the target."

@@ -39,13 +39,49 @@ constexpr const char* kPoints =
     "point particles on samples/paper-2.00.json missed the contact reference by 13.11 % on "
     "class mean drift (no collisions), at any relaxation fraction from 0.01 to 0.2";
 
+// Evidence of the two-way tier: bench_ladder --two-way on samples/paper-2.00.json, page
+// bench/ladder/results/paper-2.00-two-way/ladder.html (ladder.json beside it; docs/dem.md "The
+// two-way tier"). Times are CPU time (one thread) less the one-way companion each two-way run
+// includes. Reference: cell 0.5 x auto (0.2258 m asked, 0.2252 m on the grid) and dt_max
+// 0.025 s: 115.1 s. Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.084), 1.30 % / 0.99 %.
+// Cells 0.7, 1.41, 2 x auto: 0.70 %, 3.25 %, 6.49 % on mean drift; cell 0.5 x at dt_max 0.05:
+// 0.32 %. dt_max 0.1 / 0.025 s at the auto cell: 0.99 % / 3.13 %. Oseen: 1.48 % / 1.83 %.
+// Centre-cell mapping: stopped by the overlap guard. Seed 2: 5.06 % / 3.62 %. One-way with
+// contacts: 53.94 % / 43.45 %. Every number in the strings below is one of that page.
+constexpr const char* kTwoWayLadder =
+    "bench_ladder --two-way, samples/paper-2.00.json (277 stones): against the two-way "
+    "reference (cell 0.5 x auto, dt_max 0.025 s; 115.1 s of CPU time) ";
+constexpr const char* kCellSize =
+    "the automatic cell (2 d50 = 0.45 m there) was within target, 1.30 % on mean drift x and "
+    "0.99 % on mean settling time, at 0.084 of the reference's CPU time (9.7 s); 0.7 x: 0.70 % at "
+    "0.27; 1.41 x and 2 x were out of target (3.25 % and 6.49 % on mean drift) at 0.055 and "
+    "0.047: the rule max(2 d50, (V_box / 60000)^(1/3)) is the cheapest cell within target "
+    "(docs/dem.md \"The two-way tier\")";
+constexpr const char* kDtMax =
+    "default 0.05 s (the step is min(CFL 0.8, dt_max)): within target (1.30 %); 0.1 s: 0.99 % "
+    "but 1.4 x the CPU time; 0.025 s: 3.13 %, out of target at the automatic cell (halving the "
+    "step there moves the answer by 2.46 %: the automatic cell's error partly cancels the "
+    "step's), while at the reference's cell it moves it by 0.32 %";
+constexpr const char* kMapping =
+    "default kernel (a stone-sized Gaussian); the centre-cell mapping at the automatic cell "
+    "(cell / d50 = 2) was stopped by the overlap guard";
+constexpr const char* kSlip =
+    "default none; oseen was within target as well (1.48 % on mean drift, 1.83 % on settling "
+    "time) at the same cost";
+
 OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std::string& why) {
   return {{"key", key}, {"value", std::move(value)}, {"automatic", automatic}, {"why", why}};
 }
 
 }  // namespace
 
-OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts) {
+const char* const kTwoWayEvidence =
+    "bench_ladder --two-way, samples/paper-2.00.json (277 stones): one-way with contacts landed "
+    "53.94 % from the two-way reference on class mean drift x and 43.45 % on mean settling time "
+    "(another packing of the same load: 5.06 % and 3.62 %); two-way with the automatic grid: "
+    "1.30 % and 0.99 %";
+
+OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_way) {
   const auto& t = sc.contact.dem.time;
   const std::string evidence = kEvidence;
   OrderedJson settings = OrderedJson::array();
@@ -76,6 +112,28 @@ OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts) {
   } else {
     settings.push_back(entry("/time/relaxation_fraction", sc.time.relaxation_fraction, true,
                              "default 0.05 x the drag relaxation time; " + std::string(kPoints)));
+  }
+  const bool coupling_auto = sc.fluid.coupling == coupling::CouplingRequest::automatic;
+  settings.push_back(
+      entry("/fluid/coupling", two_way ? "two_way" : "one_way", coupling_auto,
+            std::string(coupling_auto ? "auto: run.fidelity says why; " : "set by the scene; ") +
+                kTwoWayEvidence));
+  if (two_way) {
+    const std::string ev = kTwoWayLadder;
+    const bool cell_auto = sc.fluid.cell_size <= 0.0;
+    settings.push_back(entry("/fluid/cell_size",
+                             cell_auto ? OrderedJson("automatic: max(2 d50, (V_box / 60000)^(1/3))")
+                                       : OrderedJson(sc.fluid.cell_size),
+                             cell_auto,
+                             cell_auto ? ev + kCellSize : "set by the scene; " + ev + kCellSize));
+    settings.push_back(entry("/fluid/dt_max", sc.fluid.dt_max, true, ev + kDtMax));
+    settings.push_back(entry("/fluid/mapping",
+                             sc.fluid.mapping == coupling::MapMode::centre ? "centre" : "kernel",
+                             true, ev + kMapping));
+    settings.push_back(
+        entry("/fluid/slip_correction",
+              sc.fluid.slip_correction == coupling::SlipCorrection::oseen ? "oseen" : "none", true,
+              ev + kSlip));
   }
   return {{"target",
            {{"drift", kAutoTarget},

@@ -3,7 +3,9 @@
 // choice, what the run used, whether the scene fixed it or the automatic choice made it, and
 // why: the error target the automatic choices are held to and the measured evidence of the
 // run-time-against-error ladder (bench/ladder, docs/dem.md "Run time against error").
-// fluid.coupling's automatic choice is reported in run.fidelity (coupling/fidelity.hpp).
+// fluid.coupling's automatic choice and its reason are reported in run.fidelity
+// (coupling/fidelity.hpp); here its entry carries the two-way ladder's evidence, and a two-way
+// run lists its grid settings (fluid.cell_size, dt_max, mapping, slip_correction) with theirs.
 #include <nlohmann/json.hpp>
 
 #include "scene/scene.hpp"
@@ -15,7 +17,12 @@ namespace riprap::io {
 /// (bench/ladder/ladder.hpp kTargetDrift, kTargetSettling).
 inline constexpr double kAutoTarget = 0.02;
 
-/// `contacts`: the run had DEM contacts (else point particles).
-nlohmann::ordered_json auto_settings_json(const scene::Scene& sc, bool contacts);
+/// The two-way ladder's evidence for two-way coupling (bench_ladder --two-way on
+/// samples/paper-2.00.json): how far one-way with contacts lands from the two-way reference.
+extern const char* const kTwoWayEvidence;
+
+/// `contacts`: the run had DEM contacts (else point particles); `two_way`: it ran two-way.
+nlohmann::ordered_json auto_settings_json(const scene::Scene& sc, bool contacts,
+                                          bool two_way = false);
 
 }  // namespace riprap::io

@@ -419,7 +419,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
                             {"max_step", sc.time.max_step}};
   }
   // Which DEM and time settings were automatic, and why (io/auto_settings.hpp).
-  run["time_stepping"]["auto"] = auto_settings_json(sc, sim.contacts());
+  run["time_stepping"]["auto"] = auto_settings_json(sc, sim.contacts(), sim.two_way() != nullptr);
   {
     const coupling::DragClamps& dc = *sim.model().drag_clamps;
     run["drag_clamps"] = {
