@@ -161,13 +161,22 @@ std::vector<Rung> two_way_ladder(const SceneFacts& f) {
   };
   const double a = f.cell_size_auto;
   std::vector<Rung> l;
-  // The finest setting affordable here: half the automatic cell (8 x the cells) and half the
-  // fluid step bound.
+  // The finest setting affordable here: half the automatic cell (8 x the cells) and a quarter
+  // of the fluid step bound (on that grid the CFL bound alone holds the step near dt_max / 2).
   Rung r = rung(ref, tw, "reference", "finest",
-                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.5 * f.dt_max)}), "");
+                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.25 * f.dt_max)}), "");
   r.note = fmt::format("cell 0.5 x auto = {} m, fluid step bound dt_max {} s", g(0.5 * a),
-                       g(0.5 * f.dt_max));
+                       g(0.25 * f.dt_max));
   l.push_back(r);
+  // The second-finest: the reference's cell at twice its step. Their difference is how far the
+  // reference is from convergence in its step.
+  Rung rc = rung(fmt::format("reference-dt-{}", g(0.5 * f.dt_max)), tw,
+                 "convergence (two runs of the ladder compared)",
+                 fmt::format("reference's cell at dt_max {} s", g(0.5 * f.dt_max)),
+                 with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.5 * f.dt_max)}), ref);
+  rc.check = true;
+  rc.note = "the two finest rungs: the reference's cell at twice its step";
+  l.push_back(rc);
   Rung au = rung("two-way-auto", tw, "auto", fmt::format("scene as given (cell {} m)", g(a)),
                  with({}), ref);
   au.is_auto = true;
@@ -186,13 +195,18 @@ std::vector<Rung> two_way_ladder(const SceneFacts& f) {
     l.push_back(c);
   }
   const std::string step = "fluid step bound (fluid.dt_max; the step is min(CFL 0.8, dt_max))";
-  for (double k : {2.0, 0.5}) {
+  for (double k : {2.0, 0.5, 0.25}) {
     const double dt = std::min(0.1, k * f.dt_max);  // 0.1 s: the key's upper bound
     l.push_back(rung(fmt::format("dt-max-{}", g(dt)), tw, step, g(dt) + " s",
                      with({"fluid.dt_max=" + g(dt)}), ref));
   }
   l.push_back(rung("mapping-centre", tw, "solid-to-grid mapping (fluid.mapping)", "centre cell",
                    with({"fluid.mapping=centre"}), ref));
+  Rung mc = rung("mapping-centre-cell-2", tw, "solid-to-grid mapping (fluid.mapping)",
+                 fmt::format("centre cell, cell 2 x = {} m", g(2.0 * a)),
+                 with({"fluid.mapping=centre", "fluid.cell_size=" + g(2.0 * a)}), ref);
+  mc.note = "centre-cell mapping where cells are larger than the stones; cell-2 is its kernel twin";
+  l.push_back(mc);
   l.push_back(rung("slip-oseen", tw, "undisturbed-velocity correction (fluid.slip_correction)",
                    "oseen", with({"fluid.slip_correction=oseen"}), ref));
   // Convergence, from runs above (no run of their own): the two finest cells against each
@@ -200,14 +214,22 @@ std::vector<Rung> two_way_ladder(const SceneFacts& f) {
   const std::string conv = "convergence (two runs of the ladder compared)";
   Rung c1 = rung("conv-cell-0.7-vs-0.5", tw, conv, "cell 0.7 x against 0.5 x", {}, "cell-0.5");
   c1.same_run_as = "cell-0.7";
+  c1.check = true;
   c1.note = "the two finest cells, both at the scene's dt_max";
   l.push_back(c1);
   Rung c2 = rung("conv-dt-at-auto-cell", tw, conv,
                  fmt::format("dt_max {} s against {} s", g(f.dt_max), g(0.5 * f.dt_max)), {},
                  fmt::format("dt-max-{}", g(0.5 * f.dt_max)));
   c2.same_run_as = "two-way-auto";
+  c2.check = true;
   c2.note = "the step's effect at the automatic cell";
   l.push_back(c2);
+  Rung c3 = rung("conv-centre-vs-kernel-cell-2", tw, conv, "centre against kernel at cell 2 x", {},
+                 "cell-2");
+  c3.same_run_as = "mapping-centre-cell-2";
+  c3.check = true;
+  c3.note = "the mapping's own effect, same cell";
+  l.push_back(c3);
   for (auto& q : l) q.companion = one;
   Rung o = rung(one, "contacts", "coupling (fluid.coupling)", "one-way, contacts",
                 {"fluid.coupling=one_way", "output.vtk=false", "output.hdf5=false"}, ref);
@@ -296,11 +318,12 @@ std::vector<std::size_t> pareto_front(const std::vector<Result>& results) {
   std::vector<std::size_t> front;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& ri = results[i];
-    if (!ri.error || ri.rung.noise || !ri.rung.same_run_as.empty()) continue;
+    if (!ri.error || ri.rung.noise || ri.rung.check || !ri.rung.same_run_as.empty()) continue;
     bool dominated = false;
     for (std::size_t j = 0; j < results.size() && !dominated; ++j) {
       const auto& rj = results[j];
-      if (j == i || !rj.error || rj.rung.noise || !rj.rung.same_run_as.empty()) continue;
+      if (j == i || !rj.error || rj.rung.noise || rj.rung.check || !rj.rung.same_run_as.empty())
+        continue;
       const bool no_worse = rj.time_s <= ri.time_s && rj.error->drift_err <= ri.error->drift_err;
       const bool better = rj.time_s < ri.time_s || rj.error->drift_err < ri.error->drift_err;
       dominated = no_worse && better;
@@ -314,7 +337,8 @@ long cheapest_within_target(const std::vector<Result>& results, const std::strin
   long best = -1;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    if (!r.error || !r.error->within_target() || r.rung.noise || !r.rung.same_run_as.empty())
+    if (!r.error || !r.error->within_target() || r.rung.noise || r.rung.check ||
+        !r.rung.same_run_as.empty())
       continue;
     if (r.rung.knob != knob && !r.rung.is_auto) continue;
     if (best < 0 || r.time_s < results[static_cast<std::size_t>(best)].time_s)

@@ -30,7 +30,8 @@ struct Rung {
   std::string same_run_as;        ///< reuse the run of that rung (a second comparison of it)
   bool is_auto = false;           ///< the scene as given: what `auto` picks
   bool noise = false;             ///< a different realisation (seed), not a setting
-  std::string note;               ///< shown in the table
+  bool check = false;  ///< a convergence check (of the reference), not a setting: no candidate
+  std::string note;    ///< shown in the table
   /// The rung whose run is the one-way companion this run includes (a two-way `riprap run`
   /// also runs the scene one-way for summary.json landing_shift): its CPU time is subtracted
   /// from this rung's, so the time compared is the setting's own.

@@ -165,7 +165,7 @@ TEST(Ladder, TwoWayLadderHasAReferenceFinerThanEveryRungAndPinsTheCoupling) {
   const double h_ref = set_value(l[0], "fluid.cell_size").value();
   const double dt_ref = set_value(l[0], "fluid.dt_max").value();
   EXPECT_DOUBLE_EQ(h_ref, 0.2);
-  EXPECT_DOUBLE_EQ(dt_ref, 0.025);
+  EXPECT_DOUBLE_EQ(dt_ref, 0.0125);
   int autos = 0, one_way = 0, cells = 0;
   std::vector<double> hs;
   for (const auto& r : l) {
@@ -179,6 +179,11 @@ TEST(Ladder, TwoWayLadderHasAReferenceFinerThanEveryRungAndPinsTheCoupling) {
     EXPECT_TRUE(tw != ow) << r.name << ": the coupling pinned exactly once";
     if (r.name != "two-way-reference") {
       EXPECT_EQ(r.reference, "two-way-reference") << r.name;
+    }
+    // The second-finest rung: the reference's cell at twice its step.
+    if (r.check) {
+      EXPECT_EQ(set_value(r, "fluid.cell_size").value(), h_ref);
+      EXPECT_DOUBLE_EQ(set_value(r, "fluid.dt_max").value(), 2.0 * dt_ref);
     }
     // Never finer than the reference in either knob.
     EXPECT_GE(set_value(r, "fluid.cell_size").value_or(f.cell_size_auto), h_ref) << r.name;

@@ -100,7 +100,7 @@ void pareto_figure(const std::vector<Result>& rs, Metric m, TimeMeasure tm,
   std::vector<std::string> knobs;
   for (const auto& r : rs) {
     if (!r.error || r.rung.is_auto || r.rung.noise || r.rung.reference.empty()) continue;
-    if (!r.rung.same_run_as.empty()) continue;
+    if (!r.rung.same_run_as.empty() || r.rung.check) continue;
     if (std::find(knobs.begin(), knobs.end(), r.rung.knob) == knobs.end())
       knobs.push_back(r.rung.knob);
   }
@@ -276,7 +276,7 @@ Json ladder_json(const SceneFacts& f, const std::vector<Result>& rs) {
   std::vector<std::string> knobs;
   for (const auto& r : rs)
     if (!r.rung.is_auto && !r.rung.noise && !r.rung.reference.empty() &&
-        r.rung.same_run_as.empty() &&
+        r.rung.same_run_as.empty() && !r.rung.check &&
         std::find(knobs.begin(), knobs.end(), r.rung.knob) == knobs.end())
       knobs.push_back(r.rung.knob);
   for (const auto& k : knobs) {
@@ -322,11 +322,13 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
   d.set("reference_method",
         f.two_way
             ? fmt::format("The two-way reference is the finest setting affordable here: fluid cell "
-                          "0.5 × the automatic {} m and fluid step bound dt_max {} s (half the "
-                          "scene's); its convergence shows in the rows cell-0.5 (same cell, the "
-                          "scene's dt_max) and cell-0.7.",
+                          "0.5 × the automatic {} m and fluid step bound dt_max {} s (a quarter "
+                          "of the scene's). Its convergence: the row reference-dt-{} (the same "
+                          "cell at twice the step: the two finest rungs) and the rows marked "
+                          "convergence, which compare two runs of the ladder.",
                           fmt::format("{:.4g}", f.cell_size_auto),
-                          fmt::format("{:.4g}", 0.5 * f.dt_max))
+                          fmt::format("{:.4g}", 0.25 * f.dt_max),
+                          fmt::format("{:.6g}", 0.5 * f.dt_max))
             : fmt::format("The contact-tier reference is the finest setting: fixed DEM step 0.05 "
                           "× the Rayleigh time of the smallest stone (t<sub>R</sub> = {:.4g} s), "
                           "fluid load at every contact substep, outer step 2.5 ms.",
