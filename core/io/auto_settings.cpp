@@ -43,31 +43,36 @@ constexpr const char* kPoints =
 // bench/ladder/results/paper-2.00-two-way/ladder.html (ladder.json beside it; docs/dem.md "The
 // two-way tier"). Times are CPU time (one thread) less the one-way companion each two-way run
 // includes. Reference: cell 0.5 x auto (0.2258 m asked, 0.2252 m on the grid) and dt_max
-// 0.025 s: 115.1 s. Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.084), 1.30 % / 0.99 %.
-// Cells 0.7, 1.41, 2 x auto: 0.70 %, 3.25 %, 6.49 % on mean drift; cell 0.5 x at dt_max 0.05:
-// 0.32 %. dt_max 0.1 / 0.025 s at the auto cell: 0.99 % / 3.13 %. Oseen: 1.48 % / 1.83 %.
-// Centre-cell mapping: stopped by the overlap guard. Seed 2: 5.06 % / 3.62 %. One-way with
-// contacts: 53.94 % / 43.45 %. Every number in the strings below is one of that page.
+// 0.0125 s: 213.1 s; the same cell at dt_max 0.025 s: 1.44 % / 2.04 % (mean drift x / mean
+// settling time). Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.046), 0.68 % / 2.87 %.
+// Cells 0.5, 0.7, 1.41, 2 x auto at dt_max 0.05 s: 1.30 / 2.08, 0.96 / 2.24, 2.60 / 1.58,
+// 5.18 / 1.33 %. dt_max 0.1, 0.025, 0.0125 s at the auto cell: 0.43 / 2.84, 1.84 / 0.71,
+// 3.33 / 2.18 %. Oseen: 1.69 / 3.21 %. Centre-cell mapping: stopped by the overlap guard at the
+// auto cell; at 2 x, 7.24 % from its kernel twin. Seed 2: 6.56 / 4.85 %. One-way with contacts:
+// 56.15 / 46.38 %. Every number in the strings below is one of that page.
 constexpr const char* kTwoWayLadder =
-    "bench_ladder --two-way, samples/paper-2.00.json (277 stones): against the two-way "
-    "reference (cell 0.5 x auto, dt_max 0.025 s; 115.1 s of CPU time) ";
+    "bench_ladder --two-way, samples/paper-2.00.json (277 stones), against the two-way "
+    "reference (cell 0.5 x auto, dt_max 0.0125 s; 213.1 s of CPU time; at twice its step it "
+    "moves by 1.44 % on mean drift x and 2.04 % on mean settling time): ";
 constexpr const char* kCellSize =
-    "the automatic cell (2 d50 = 0.45 m there) was within target, 1.30 % on mean drift x and "
-    "0.99 % on mean settling time, at 0.084 of the reference's CPU time (9.7 s); 0.7 x: 0.70 % at "
-    "0.27; 1.41 x and 2 x were out of target (3.25 % and 6.49 % on mean drift) at 0.055 and "
-    "0.047: the rule max(2 d50, (V_box / 60000)^(1/3)) is the cheapest cell within target "
-    "(docs/dem.md \"The two-way tier\")";
+    "the automatic cell (2 d50 = 0.45 m there) was 0.68 % off on mean drift x and 2.87 % on "
+    "mean settling time (target 2 %) at 0.046 of the reference's CPU time (9.7 s); cells of 0.5 "
+    "to 1 x at dt_max 0.05 s are all 2.1-2.9 % off on settling time (0.5 x: 1.30 % and 2.08 %), "
+    "so that error is the step's; on mean drift 1.41 x and 2 x were out of target (2.60 % and "
+    "5.18 %): the rule max(2 d50, (V_box / 60000)^(1/3)) is the coarsest cell within target on "
+    "drift and stays (docs/dem.md \"The two-way tier\")";
 constexpr const char* kDtMax =
-    "default 0.05 s (the step is min(CFL 0.8, dt_max)): within target (1.30 %); 0.1 s: 0.99 % "
-    "but 1.4 x the CPU time; 0.025 s: 3.13 %, out of target at the automatic cell (halving the "
-    "step there moves the answer by 2.46 %: the automatic cell's error partly cancels the "
-    "step's), while at the reference's cell it moves it by 0.32 %";
+    "default 0.05 s (the step is min(CFL 0.8, dt_max)): 2.87 % on settling time at the automatic "
+    "cell; 0.025 s: 1.84 % and 0.71 %, within target, but 0.0125 s: 3.33 % and 2.18 %, and "
+    "0.1 s: 0.43 % and 2.84 %: at the automatic cell the answer does not converge monotonically "
+    "with the step, so this evidence does not pick another default";
 constexpr const char* kMapping =
     "default kernel (a stone-sized Gaussian); the centre-cell mapping at the automatic cell "
-    "(cell / d50 = 2) was stopped by the overlap guard";
+    "(cell / d50 = 2) was stopped by the overlap guard, and at 2 x the cell it landed 7.24 % "
+    "from the kernel mapping on mean drift x";
 constexpr const char* kSlip =
-    "default none; oseen was within target as well (1.48 % on mean drift, 1.83 % on settling "
-    "time) at the same cost";
+    "default none; oseen: 1.69 % on mean drift x and 3.21 % on mean settling time, no closer "
+    "than none (0.68 % and 2.87 %) at the same cost";
 
 OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std::string& why) {
   return {{"key", key}, {"value", std::move(value)}, {"automatic", automatic}, {"why", why}};
@@ -77,9 +82,9 @@ OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std:
 
 const char* const kTwoWayEvidence =
     "bench_ladder --two-way, samples/paper-2.00.json (277 stones): one-way with contacts landed "
-    "53.94 % from the two-way reference on class mean drift x and 43.45 % on mean settling time "
-    "(another packing of the same load: 5.06 % and 3.62 %); two-way with the automatic grid: "
-    "1.30 % and 0.99 %";
+    "56.15 % from the two-way reference on class mean drift x and 46.38 % on mean settling time "
+    "(another packing of the same load: 6.56 % and 4.85 %; two-way with the automatic grid: "
+    "0.68 % and 2.87 %)";
 
 OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_way) {
   const auto& t = sc.contact.dem.time;
