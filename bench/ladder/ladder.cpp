@@ -161,19 +161,20 @@ std::vector<Rung> two_way_ladder(const SceneFacts& f) {
   };
   const double a = f.cell_size_auto;
   std::vector<Rung> l;
-  // The finest setting affordable here: half the automatic cell (8 x the cells) and a quarter
+  // The finest setting affordable here: half the automatic cell (8 x the cells) and an eighth
   // of the fluid step bound (on that grid the CFL bound alone holds the step near dt_max / 2).
   Rung r = rung(ref, tw, "reference", "finest",
-                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.25 * f.dt_max)}), "");
+                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.125 * f.dt_max)}), "");
   r.note = fmt::format("cell 0.5 x auto = {} m, fluid step bound dt_max {} s", g(0.5 * a),
-                       g(0.25 * f.dt_max));
+                       g(0.125 * f.dt_max));
   l.push_back(r);
   // The second-finest: the reference's cell at twice its step. Their difference is how far the
   // reference is from convergence in its step.
-  Rung rc = rung(fmt::format("reference-dt-{}", g(0.5 * f.dt_max)), tw,
-                 "convergence (two runs of the ladder compared)",
-                 fmt::format("reference's cell at dt_max {} s", g(0.5 * f.dt_max)),
-                 with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.5 * f.dt_max)}), ref);
+  Rung rc =
+      rung(fmt::format("reference-dt-{}", g(0.25 * f.dt_max)), tw,
+           "convergence (two runs of the ladder compared)",
+           fmt::format("reference's cell at dt_max {} s", g(0.25 * f.dt_max)),
+           with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.25 * f.dt_max)}), ref);
   rc.check = true;
   rc.note = "the two finest rungs: the reference's cell at twice its step";
   l.push_back(rc);

@@ -56,10 +56,11 @@ struct SceneFacts {
 /// every contact substep, outer step 2.5 ms.
 std::vector<Rung> default_ladder(const SceneFacts& f);
 
-/// The two-way ladder (bench_ladder --two-way; docs/two_way.md "Run time against error"):
+/// The two-way ladder (bench_ladder --two-way; docs/dem.md "The two-way tier"):
 /// fluid cell size 0.5, 0.7, 1, 1.41 and 2 x the automatic cell, fluid step bound
-/// (fluid.dt_max) x 2 and / 2, centre-cell mapping, the Oseen slip correction, another seed, and
-/// one-way with contacts, all against the reference: cell 0.5 x auto and dt_max / 2. Every
+/// (fluid.dt_max) x 2, / 2 and / 4, centre-cell mapping (at 1 and 2 x), the Oseen slip
+/// correction, another seed, the reference's cell at dt_max / 4 (the second finest), and
+/// one-way with contacts, all against the reference: cell 0.5 x auto and dt_max / 8. Every
 /// rung pins fluid.coupling and turns the VTK and HDF5 output off (output changes no result;
 /// the flow fields of the fine grids would dominate the time). Their time is CPU time.
 std::vector<Rung> two_way_ladder(const SceneFacts& f);

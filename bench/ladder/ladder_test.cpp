@@ -165,7 +165,7 @@ TEST(Ladder, TwoWayLadderHasAReferenceFinerThanEveryRungAndPinsTheCoupling) {
   const double h_ref = set_value(l[0], "fluid.cell_size").value();
   const double dt_ref = set_value(l[0], "fluid.dt_max").value();
   EXPECT_DOUBLE_EQ(h_ref, 0.2);
-  EXPECT_DOUBLE_EQ(dt_ref, 0.0125);
+  EXPECT_DOUBLE_EQ(dt_ref, 0.00625);
   int autos = 0, one_way = 0, cells = 0;
   std::vector<double> hs;
   for (const auto& r : l) {

@@ -322,13 +322,13 @@ void write_page(const SceneFacts& f, const std::vector<Result>& rs,
   d.set("reference_method",
         f.two_way
             ? fmt::format("The two-way reference is the finest setting affordable here: fluid cell "
-                          "0.5 × the automatic {} m and fluid step bound dt_max {} s (a quarter "
+                          "0.5 × the automatic {} m and fluid step bound dt_max {} s (an eighth "
                           "of the scene's). Its convergence: the row reference-dt-{} (the same "
                           "cell at twice the step: the two finest rungs) and the rows marked "
                           "convergence, which compare two runs of the ladder.",
                           fmt::format("{:.4g}", f.cell_size_auto),
-                          fmt::format("{:.4g}", 0.25 * f.dt_max),
-                          fmt::format("{:.6g}", 0.5 * f.dt_max))
+                          fmt::format("{:.4g}", 0.125 * f.dt_max),
+                          fmt::format("{:.6g}", 0.25 * f.dt_max))
             : fmt::format("The contact-tier reference is the finest setting: fixed DEM step 0.05 "
                           "× the Rayleigh time of the smallest stone (t<sub>R</sub> = {:.4g} s), "
                           "fluid load at every contact substep, outer step 2.5 ms.",

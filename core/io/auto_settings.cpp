@@ -43,36 +43,36 @@ constexpr const char* kPoints =
 // bench/ladder/results/paper-2.00-two-way/ladder.html (ladder.json beside it; docs/dem.md "The
 // two-way tier"). Times are CPU time (one thread) less the one-way companion each two-way run
 // includes. Reference: cell 0.5 x auto (0.2258 m asked, 0.2252 m on the grid) and dt_max
-// 0.0125 s: 213.1 s; the same cell at dt_max 0.025 s: 1.44 % / 2.04 % (mean drift x / mean
-// settling time). Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.046), 0.68 % / 2.87 %.
-// Cells 0.5, 0.7, 1.41, 2 x auto at dt_max 0.05 s: 1.30 / 2.08, 0.96 / 2.24, 2.60 / 1.58,
-// 5.18 / 1.33 %. dt_max 0.1, 0.025, 0.0125 s at the auto cell: 0.43 / 2.84, 1.84 / 0.71,
-// 3.33 / 2.18 %. Oseen: 1.69 / 3.21 %. Centre-cell mapping: stopped by the overlap guard at the
-// auto cell; at 2 x, 7.24 % from its kernel twin. Seed 2: 6.56 / 4.85 %. One-way with contacts:
-// 56.15 / 46.38 %. Every number in the strings below is one of that page.
+// 0.00625 s: 494.2 s; the same cell at dt_max 0.0125 s: 0.85 % / 0.89 % (mean drift x / mean
+// settling time). Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.020), 1.53 % / 3.78 %.
+// Cells 0.5, 0.7, 1.41, 2 x auto at dt_max 0.05 s: 2.16 / 2.99, 1.82 / 3.15, 2.54 / 2.31,
+// 5.13 / 1.52 %. dt_max 0.1, 0.025, 0.0125 s at the auto cell: 1.29 / 3.75, 1.88 / 1.09 (12.7 s,
+// 0.026), 2.71 / 1.33 %. Oseen: 2.34 / 4.13 %. Centre-cell mapping: stopped by the overlap
+// guard at the auto cell; at 2 x, 7.24 % from its kernel twin. Seed 2: 7.47 / 5.79 %. One-way
+// with contacts: 57.48 / 47.68 %. Every number in the strings below is one of that page.
 constexpr const char* kTwoWayLadder =
     "bench_ladder --two-way, samples/paper-2.00.json (277 stones), against the two-way "
-    "reference (cell 0.5 x auto, dt_max 0.0125 s; 213.1 s of CPU time; at twice its step it "
-    "moves by 1.44 % on mean drift x and 2.04 % on mean settling time): ";
+    "reference (cell 0.5 x auto, dt_max 0.00625 s; 494.2 s of CPU time; at twice its step it "
+    "moves by 0.85 % on mean drift x and 0.89 % on mean settling time): ";
 constexpr const char* kCellSize =
-    "the automatic cell (2 d50 = 0.45 m there) was 0.68 % off on mean drift x and 2.87 % on "
-    "mean settling time (target 2 %) at 0.046 of the reference's CPU time (9.7 s); cells of 0.5 "
-    "to 1 x at dt_max 0.05 s are all 2.1-2.9 % off on settling time (0.5 x: 1.30 % and 2.08 %), "
-    "so that error is the step's; on mean drift 1.41 x and 2 x were out of target (2.60 % and "
-    "5.18 %): the rule max(2 d50, (V_box / 60000)^(1/3)) is the coarsest cell within target on "
-    "drift and stays (docs/dem.md \"The two-way tier\")";
+    "the automatic cell (2 d50 = 0.45 m there) was 1.53 % off on mean drift x, within the 2 % "
+    "target, and 3.78 % on mean settling time, outside it, at 0.020 of the reference's CPU time "
+    "(9.7 s); every cell from 0.5 to 1 x at dt_max 0.05 s is 3.0-3.8 % off on settling time, so "
+    "that error is the step's; on mean drift 0.5 to 1.41 x are 1.5-2.5 % off and 2 x 5.13 %: "
+    "finer cells gain nothing and the rule max(2 d50, (V_box / 60000)^(1/3)) stays "
+    "(docs/dem.md \"The two-way tier\")";
 constexpr const char* kDtMax =
-    "default 0.05 s (the step is min(CFL 0.8, dt_max)): 2.87 % on settling time at the automatic "
-    "cell; 0.025 s: 1.84 % and 0.71 %, within target, but 0.0125 s: 3.33 % and 2.18 %, and "
-    "0.1 s: 0.43 % and 2.84 %: at the automatic cell the answer does not converge monotonically "
-    "with the step, so this evidence does not pick another default";
+    "default 0.05 s (the step is min(CFL 0.8, dt_max)): 3.78 % on settling time at the automatic "
+    "cell, outside the 2 % target; 0.025 s was within target on both (1.88 % and 1.09 %) at "
+    "0.026 of the reference's CPU time (1.3 x auto's) and is the setting this evidence points "
+    "to; 0.0125 s: 2.71 % and 1.33 %; 0.1 s: 1.29 % and 3.75 %";
 constexpr const char* kMapping =
     "default kernel (a stone-sized Gaussian); the centre-cell mapping at the automatic cell "
     "(cell / d50 = 2) was stopped by the overlap guard, and at 2 x the cell it landed 7.24 % "
     "from the kernel mapping on mean drift x";
 constexpr const char* kSlip =
-    "default none; oseen: 1.69 % on mean drift x and 3.21 % on mean settling time, no closer "
-    "than none (0.68 % and 2.87 %) at the same cost";
+    "default none; oseen: 2.34 % on mean drift x and 4.13 % on mean settling time, no closer "
+    "than none (1.53 % and 3.78 %) at the same cost";
 
 OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std::string& why) {
   return {{"key", key}, {"value", std::move(value)}, {"automatic", automatic}, {"why", why}};
@@ -82,9 +82,9 @@ OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std:
 
 const char* const kTwoWayEvidence =
     "bench_ladder --two-way, samples/paper-2.00.json (277 stones): one-way with contacts landed "
-    "56.15 % from the two-way reference on class mean drift x and 46.38 % on mean settling time "
-    "(another packing of the same load: 6.56 % and 4.85 %; two-way with the automatic grid: "
-    "0.68 % and 2.87 %)";
+    "57.48 % from the two-way reference on class mean drift x and 47.68 % on mean settling time "
+    "(another packing of the same load: 7.47 % and 5.79 %; two-way with the automatic grid: "
+    "1.53 % and 3.78 %)";
 
 OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_way) {
   const auto& t = sc.contact.dem.time;
