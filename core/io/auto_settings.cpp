@@ -39,13 +39,54 @@ constexpr const char* kPoints =
     "point particles on samples/paper-2.00.json missed the contact reference by 13.11 % on "
     "class mean drift (no collisions), at any relaxation fraction from 0.01 to 0.2";
 
+// Evidence of the two-way tier: bench_ladder --two-way on samples/paper-2.00.json, page
+// bench/ladder/results/paper-2.00-two-way/ladder.html (ladder.json beside it; docs/dem.md "The
+// two-way tier"). Times are CPU time (one thread) less the one-way companion each two-way run
+// includes. Reference: cell 0.5 x auto (0.2258 m asked, 0.2252 m on the grid) and dt_max
+// 0.00625 s: 494.2 s; the same cell at dt_max 0.0125 s: 0.85 % / 0.89 % (mean drift x / mean
+// settling time). Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.020), 1.53 % / 3.78 %.
+// Cells 0.5, 0.7, 1.41, 2 x auto at dt_max 0.05 s: 2.16 / 2.99, 1.82 / 3.15, 2.54 / 2.31,
+// 5.13 / 1.52 %. dt_max 0.1, 0.025, 0.0125 s at the auto cell: 1.29 / 3.75, 1.88 / 1.09 (12.7 s,
+// 0.026), 2.71 / 1.33 %. Oseen: 2.34 / 4.13 %. Centre-cell mapping: stopped by the overlap
+// guard at the auto cell; at 2 x, 7.24 % from its kernel twin. Seed 2: 7.47 / 5.79 %. One-way
+// with contacts: 57.48 / 47.68 %. Every number in the strings below is one of that page.
+constexpr const char* kTwoWayLadder =
+    "bench_ladder --two-way, samples/paper-2.00.json (277 stones), against the two-way "
+    "reference (cell 0.5 x auto, dt_max 0.00625 s; 494.2 s of CPU time; at twice its step it "
+    "moves by 0.85 % on mean drift x and 0.89 % on mean settling time): ";
+constexpr const char* kCellSize =
+    "the automatic cell (2 d50 = 0.45 m there) was 1.53 % off on mean drift x, within the 2 % "
+    "target, and 3.78 % on mean settling time, outside it, at 0.020 of the reference's CPU time "
+    "(9.7 s); every cell from 0.5 to 1 x at dt_max 0.05 s is 3.0-3.8 % off on settling time, so "
+    "that error is the step's; on mean drift 0.5 to 1.41 x are 1.5-2.5 % off and 2 x 5.13 %: "
+    "finer cells gain nothing and the rule max(2 d50, (V_box / 60000)^(1/3)) stays "
+    "(docs/dem.md \"The two-way tier\")";
+constexpr const char* kDtMax =
+    "default 0.05 s (the step is min(CFL 0.8, dt_max)): 3.78 % on settling time at the automatic "
+    "cell, outside the 2 % target; 0.025 s was within target on both (1.88 % and 1.09 %) at "
+    "0.026 of the reference's CPU time (1.3 x auto's) and is the setting this evidence points "
+    "to; 0.0125 s: 2.71 % and 1.33 %; 0.1 s: 1.29 % and 3.75 %";
+constexpr const char* kMapping =
+    "default kernel (a stone-sized Gaussian); the centre-cell mapping at the automatic cell "
+    "(cell / d50 = 2) was stopped by the overlap guard, and at 2 x the cell it landed 7.24 % "
+    "from the kernel mapping on mean drift x";
+constexpr const char* kSlip =
+    "default none; oseen: 2.34 % on mean drift x and 4.13 % on mean settling time, no closer "
+    "than none (1.53 % and 3.78 %) at the same cost";
+
 OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std::string& why) {
   return {{"key", key}, {"value", std::move(value)}, {"automatic", automatic}, {"why", why}};
 }
 
 }  // namespace
 
-OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts) {
+const char* const kTwoWayEvidence =
+    "bench_ladder --two-way, samples/paper-2.00.json (277 stones): one-way with contacts landed "
+    "57.48 % from the two-way reference on class mean drift x and 47.68 % on mean settling time "
+    "(another packing of the same load: 7.47 % and 5.79 %; two-way with the automatic grid: "
+    "1.53 % and 3.78 %)";
+
+OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_way) {
   const auto& t = sc.contact.dem.time;
   const std::string evidence = kEvidence;
   OrderedJson settings = OrderedJson::array();
@@ -76,6 +117,28 @@ OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts) {
   } else {
     settings.push_back(entry("/time/relaxation_fraction", sc.time.relaxation_fraction, true,
                              "default 0.05 x the drag relaxation time; " + std::string(kPoints)));
+  }
+  const bool coupling_auto = sc.fluid.coupling == coupling::CouplingRequest::automatic;
+  settings.push_back(
+      entry("/fluid/coupling", two_way ? "two_way" : "one_way", coupling_auto,
+            std::string(coupling_auto ? "auto: run.fidelity says why; " : "set by the scene; ") +
+                kTwoWayEvidence));
+  if (two_way) {
+    const std::string ev = kTwoWayLadder;
+    const bool cell_auto = sc.fluid.cell_size <= 0.0;
+    settings.push_back(entry("/fluid/cell_size",
+                             cell_auto ? OrderedJson("automatic: max(2 d50, (V_box / 60000)^(1/3))")
+                                       : OrderedJson(sc.fluid.cell_size),
+                             cell_auto,
+                             cell_auto ? ev + kCellSize : "set by the scene; " + ev + kCellSize));
+    settings.push_back(entry("/fluid/dt_max", sc.fluid.dt_max, true, ev + kDtMax));
+    settings.push_back(entry("/fluid/mapping",
+                             sc.fluid.mapping == coupling::MapMode::centre ? "centre" : "kernel",
+                             true, ev + kMapping));
+    settings.push_back(
+        entry("/fluid/slip_correction",
+              sc.fluid.slip_correction == coupling::SlipCorrection::oseen ? "oseen" : "none", true,
+              ev + kSlip));
   }
   return {{"target",
            {{"drift", kAutoTarget},
