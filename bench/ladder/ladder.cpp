@@ -161,20 +161,19 @@ std::vector<Rung> two_way_ladder(const SceneFacts& f) {
   };
   const double a = f.cell_size_auto;
   std::vector<Rung> l;
-  // The finest setting affordable here: half the automatic cell (8 x the cells) and an eighth
-  // of the fluid step bound (on that grid the CFL bound alone holds the step near dt_max / 2).
+  // The finest setting affordable here: half the automatic cell (8 x the cells) and a quarter
+  // of the fluid step bound (0.00625 s at the default 0.025 s).
   Rung r = rung(ref, tw, "reference", "finest",
-                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.125 * f.dt_max)}), "");
+                with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.25 * f.dt_max)}), "");
   r.note = fmt::format("cell 0.5 x auto = {} m, fluid step bound dt_max {} s", g(0.5 * a),
-                       g(0.125 * f.dt_max));
+                       g(0.25 * f.dt_max));
   l.push_back(r);
   // The second-finest: the reference's cell at twice its step. Their difference is how far the
   // reference is from convergence in its step.
-  Rung rc =
-      rung(fmt::format("reference-dt-{}", g(0.25 * f.dt_max)), tw,
-           "convergence (two runs of the ladder compared)",
-           fmt::format("reference's cell at dt_max {} s", g(0.25 * f.dt_max)),
-           with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.25 * f.dt_max)}), ref);
+  Rung rc = rung(fmt::format("reference-dt-{}", g(0.5 * f.dt_max)), tw,
+                 "convergence (two runs of the ladder compared)",
+                 fmt::format("reference's cell at dt_max {} s", g(0.5 * f.dt_max)),
+                 with({"fluid.cell_size=" + g(0.5 * a), "fluid.dt_max=" + g(0.5 * f.dt_max)}), ref);
   rc.check = true;
   rc.note = "the two finest rungs: the reference's cell at twice its step";
   l.push_back(rc);
@@ -196,7 +195,7 @@ std::vector<Rung> two_way_ladder(const SceneFacts& f) {
     l.push_back(c);
   }
   const std::string step = "fluid step bound (fluid.dt_max; the step is min(CFL 0.8, dt_max))";
-  for (double k : {2.0, 0.5, 0.25}) {
+  for (double k : {4.0, 2.0, 0.5}) {
     const double dt = std::min(0.1, k * f.dt_max);  // 0.1 s: the key's upper bound
     l.push_back(rung(fmt::format("dt-max-{}", g(dt)), tw, step, g(dt) + " s",
                      with({"fluid.dt_max=" + g(dt)}), ref));

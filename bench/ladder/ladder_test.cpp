@@ -157,7 +157,7 @@ TEST(Ladder, TwoWayLadderHasAReferenceFinerThanEveryRungAndPinsTheCoupling) {
   SceneFacts f;
   f.two_way = true;
   f.cell_size_auto = 0.4;
-  f.dt_max = 0.05;
+  f.dt_max = 0.025;
   const auto l = default_ladder(f);
   ASSERT_GE(l.size(), 10u);
   EXPECT_EQ(l[0].name, "two-way-reference");
@@ -324,7 +324,7 @@ TEST(Ladder, ProgramRunsTheTwoWayLadderOnATinyScene) {
     SceneFacts f;
     f.two_way = true;
     f.cell_size_auto = 0.5;
-    f.dt_max = 0.05;
+    f.dt_max = 0.025;
     return f;
   }());
   for (const auto& r : rungs) {
@@ -349,7 +349,7 @@ TEST(Ladder, ProgramRunsTheTwoWayLadderOnATinyScene) {
     const double h = set_value(r, "fluid.cell_size").value_or(h_auto);
     const double n = tw["grid_cells"][0].get<double>();
     EXPECT_NEAR(tw["cell_size"][0].get<double>(), h, 0.5 * h / n + 1e-12) << r.name;
-    EXPECT_LE(tw["dt_max"].get<double>(), set_value(r, "fluid.dt_max").value_or(0.05) * 1.000001)
+    EXPECT_LE(tw["dt_max"].get<double>(), set_value(r, "fluid.dt_max").value_or(0.025) * 1.000001)
         << r.name;
     EXPECT_DOUBLE_EQ(q["companion_cpu_s"].get<double>(), by["one-way"]["cpu_s"].get<double>());
     EXPECT_NEAR(q["time_s"].get<double>(),

@@ -145,13 +145,20 @@ std::vector<std::string> full_sets(const Options& o, const ladder::Rung& r) {
   return s;
 }
 
-// What a cached rung must match to be reused: the scene file's text, the overrides and riprap.
-Json cache_key(const Options& o, const ladder::Rung& r) {
-  std::ifstream in(o.scene);
+std::size_t file_hash(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
+  return std::hash<std::string>{}(text.str());
+}
+
+// What a cached rung must match to be reused: the scene file's text, the overrides and the
+// riprap program's bytes (a rebuilt riprap with other defaults or other numerics runs again).
+Json cache_key(const Options& o, const ladder::Rung& r) {
+  static const std::size_t riprap_hash = file_hash(o.riprap);
   return {{"scene", fs::absolute(o.scene).string()},
-          {"scene_hash", std::hash<std::string>{}(text.str())},
+          {"scene_hash", file_hash(o.scene)},
+          {"riprap_hash", riprap_hash},
           {"sets", full_sets(o, r)}};
 }
 

@@ -44,7 +44,8 @@ constexpr const char* kPoints =
 // two-way tier"). Times are CPU time (one thread) less the one-way companion each two-way run
 // includes. Reference: cell 0.5 x auto (0.2258 m asked, 0.2252 m on the grid) and dt_max
 // 0.00625 s: 494.2 s; the same cell at dt_max 0.0125 s: 0.85 % / 0.89 % (mean drift x / mean
-// settling time). Auto (cell 2 d50 = 0.4515 m, dt_max 0.05 s): 9.7 s (0.020), 1.53 % / 3.78 %.
+// settling time). Cell 2 d50 = 0.4515 m at dt_max 0.05 s (auto until this ladder): 9.7 s (0.020),
+// 1.53 % / 3.78 %; at dt_max 0.025 s (auto now): 12.7 s (0.026), 1.88 % / 1.09 %.
 // Cells 0.5, 0.7, 1.41, 2 x auto at dt_max 0.05 s: 2.16 / 2.99, 1.82 / 3.15, 2.54 / 2.31,
 // 5.13 / 1.52 %. dt_max 0.1, 0.025, 0.0125 s at the auto cell: 1.29 / 3.75, 1.88 / 1.09 (12.7 s,
 // 0.026), 2.71 / 1.33 %. Oseen: 2.34 / 4.13 %. Centre-cell mapping: stopped by the overlap
@@ -55,17 +56,17 @@ constexpr const char* kTwoWayLadder =
     "reference (cell 0.5 x auto, dt_max 0.00625 s; 494.2 s of CPU time; at twice its step it "
     "moves by 0.85 % on mean drift x and 0.89 % on mean settling time): ";
 constexpr const char* kCellSize =
-    "the automatic cell (2 d50 = 0.45 m there) was 1.53 % off on mean drift x, within the 2 % "
-    "target, and 3.78 % on mean settling time, outside it, at 0.020 of the reference's CPU time "
-    "(9.7 s); every cell from 0.5 to 1 x at dt_max 0.05 s is 3.0-3.8 % off on settling time, so "
-    "that error is the step's; on mean drift 0.5 to 1.41 x are 1.5-2.5 % off and 2 x 5.13 %: "
+    "the automatic cell (2 d50 = 0.45 m there) at dt_max 0.025 s was 1.88 % off on mean drift x "
+    "and 1.09 % on mean settling time, within the 2 % target, at 0.026 of the reference's CPU "
+    "time (12.7 s); at dt_max 0.05 s every cell from 0.5 to 1 x is 3.0-3.8 % off on settling "
+    "time (the step's error) and on mean drift 0.5 to 1.41 x are 1.5-2.5 % off and 2 x 5.13 %: "
     "finer cells gain nothing and the rule max(2 d50, (V_box / 60000)^(1/3)) stays "
     "(docs/dem.md \"The two-way tier\")";
 constexpr const char* kDtMax =
-    "default 0.05 s (the step is min(CFL 0.8, dt_max)): 3.78 % on settling time at the automatic "
-    "cell, outside the 2 % target; 0.025 s was within target on both (1.88 % and 1.09 %) at "
-    "0.026 of the reference's CPU time (1.3 x auto's) and is the setting this evidence points "
-    "to; 0.0125 s: 2.71 % and 1.33 %; 0.1 s: 1.29 % and 3.75 %";
+    "default 0.025 s (the step is min(CFL 0.8, dt_max)): within the 2 % target on both (1.88 % "
+    "on mean drift x, 1.09 % on mean settling time) at 0.026 of the reference's CPU time; 0.05 s "
+    "(the default before this ladder): 1.53 % and 3.78 %, outside it; 0.0125 s: 2.71 % and "
+    "1.33 %; 0.1 s: 1.29 % and 3.75 %";
 constexpr const char* kMapping =
     "default kernel (a stone-sized Gaussian); the centre-cell mapping at the automatic cell "
     "(cell / d50 = 2) was stopped by the overlap guard, and at 2 x the cell it landed 7.24 % "
@@ -83,8 +84,8 @@ OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std:
 const char* const kTwoWayEvidence =
     "bench_ladder --two-way, samples/paper-2.00.json (277 stones): one-way with contacts landed "
     "57.48 % from the two-way reference on class mean drift x and 47.68 % on mean settling time "
-    "(another packing of the same load: 7.47 % and 5.79 %; two-way with the automatic grid: "
-    "1.53 % and 3.78 %)";
+    "(another packing of the same load: 7.47 % and 5.79 %; two-way with the automatic grid and "
+    "step: 1.88 % and 1.09 %)";
 
 OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_way) {
   const auto& t = sc.contact.dem.time;

@@ -93,7 +93,7 @@ void read_fluid(const ObjectReader& top, Scene& s) {
                                 ? coupling::SlipCorrection::oseen
                                 : coupling::SlipCorrection::none;
   s.fluid.alpha_min = r.number("alpha_min", 0.1, Range::closed(0.01, 0.9));
-  s.fluid.dt_max = r.number("dt_max", 0.05, Range::closed(1e-4, 0.1));
+  s.fluid.dt_max = r.number("dt_max", 0.025, Range::closed(1e-4, 0.1));
 }
 
 void read_time(const ObjectReader& top, Scene& s) {

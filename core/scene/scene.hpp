@@ -110,7 +110,7 @@ struct FluidSpec {
   fluid::CouplingModel model = fluid::CouplingModel::A;   ///< "model": A | B
   coupling::SlipCorrection slip_correction = coupling::SlipCorrection::none;  ///< none | oseen
   double alpha_min = 0.1;  ///< "alpha_min": lower clamp of the fluid fraction
-  double dt_max = 0.05;    ///< "dt_max": longest coupled step [s]
+  double dt_max = 0.025;   ///< "dt_max": longest coupled step [s]
 };
 
 struct TimeSpec {
