@@ -1,6 +1,7 @@
 // The contact path of the run loop (see simulation.hpp): stones join the DEM when they are
 // released under water or reach the surface, the DEM advances them in outer steps on a fixed
-// time grid (cut at join events) with the current's loads, and landing (first contact with the
+// time grid (cut at a join only where something could meet the joining stone before the next
+// grid time; see plan_joins) with the current's loads, and landing (first contact with the
 // bed or a landed stone, located by the DEM inside its substeps), exit and rest are read off
 // after each outer step. Frames are recorded from that grid; one that falls between two outer
 // steps is recorded from a copy advanced to its time.
@@ -74,6 +75,115 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
   return fluid_load(load_params_, 2.0 * p_.radius[i], p_.mass[i], flow_->sample(i, xf, t), v).load;
 }
 
+// Joins inside an outer step [t, t_next] (water entry or release between two grid times): a
+// stone that nothing can meet before t_next flies alone from its exact entry state to t_next
+// (dem::fly_alone, the DEM's own free-flight steps) and joins there, instead of cutting the outer
+// step at its entry. Cutting at every entry made the number of dem::advance calls, each O(N),
+// grow with N (O(N^2) in all). "Nothing can meet it": its reach R (the path's largest distance
+// from the entry point) stays below its gap to the bed and walls, and below its gap to every
+// active stone (at t) minus that stone's bound E = (2 v_max + 2 |g| dt) dt + skin (v_max: the
+// fastest awake stone at t; a hit gives a stone at most the closing speed of two stones, and
+// gravity adds |g| dt), and to every other joiner minus its reach. Otherwise the step is cut at
+// that stone's entry, as before. Returns t_next; `early` gets the stones that join at it.
+double OneWaySimulation::plan_joins(double t, double t1, std::vector<std::uint32_t>& cand,
+                                    std::vector<std::uint32_t>& early, dem::AdvanceStats& pre) {
+  early.clear();
+  if (cand.empty()) return t1;
+  const double eps = 1e-12 * std::max(1.0, t1);
+  const dem::DemModel& dm = *dem_model_;
+  std::vector<std::uint32_t> active;
+  double v_max = 0.0;
+  for (std::uint32_t j = 0; j < p_.size(); ++j) {
+    if (p_.active[j] == 0) continue;
+    active.push_back(j);
+    if (dem_state_.sleeping[j] == 0) v_max = std::max(v_max, p_.v[j].norm());
+  }
+  if (active.empty()) {  // nothing to join into yet: cut at the first entry
+    double t_first = t1;
+    for (const auto i : cand) t_first = std::min(t_first, join_time_[i]);
+    return t_first;
+  }
+  auto loads = [this](std::size_t i, const Vec3& x, const Vec3& v, double tt) {
+    return stone_load(i, x, v, tt);
+  };
+  // The joiners' state before (inactive: their release state or ballistic frame position),
+  // put back for every one that does not join early.
+  std::vector<Vec3> x_keep(cand.size()), v_keep(cand.size()), w_keep(cand.size());
+  std::vector<dem::Quat> q_keep(cand.size());
+  for (std::size_t c = 0; c < cand.size(); ++c) {
+    x_keep[c] = p_.x[cand[c]];
+    v_keep[c] = p_.v[cand[c]];
+    w_keep[c] = p_.omega[cand[c]];
+    q_keep[c] = p_.q[cand[c]];
+  }
+  std::vector<double> reach(cand.size());
+  dem::CellGrid grid;
+  double t_next = t1;
+  for (;;) {
+    // Fly every joiner before t_next alone from its entry to t_next.
+    double reach_max = 0.0;
+    dem::AdvanceStats s;
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      const std::uint32_t i = cand[c];
+      reach[c] = 0.0;
+      if (join_time_[i] >= t_next - eps) continue;
+      p_.x[i] = join_x_[i];
+      p_.v[i] = join_v_[i];
+      p_.omega[i] = w_keep[c];
+      p_.q[i] = q_keep[c];
+      flow_->begin_step(i, p_.x[i], p_.v[i], join_time_[i]);
+      reach[c] =
+          dem::fly_alone(dm, dem_state_, p_, i, join_time_[i], t_next - join_time_[i], loads, s);
+      reach_max = std::max(reach_max, reach[c]);
+    }
+    const double dt = t_next - t;
+    const double e = (2.0 * v_max + 2.0 * model_.gravity.norm() * dt) * dt + dm.skin;
+    grid.build(p_, active, 2.0 * dm.r_max + e + reach_max);
+    double t_cut = t_next;
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      const std::uint32_t i = cand[c];
+      if (join_time_[i] >= t_next - eps) continue;
+      const Vec3& x = join_x_[i];
+      const double ri = p_.radius[i];
+      bool safe = true;
+      {  // the gap to the bed and walls, measured at the entry point
+        const Vec3 xs = p_.x[i];
+        p_.x[i] = x;
+        safe = dem::wall_gap(dm, p_, i) > reach[c];
+        p_.x[i] = xs;
+      }
+      if (safe)
+        grid.for_each_near(grid.cell_index(x), [&](std::uint32_t j) {
+          const double gap = (x - p_.x[j]).norm() - ri - p_.radius[j];
+          safe = safe && gap > reach[c] + e;
+        });
+      for (std::size_t k = 0; safe && k < cand.size(); ++k) {
+        const std::uint32_t j = cand[k];
+        if (k == c || join_time_[j] >= t_next - eps) continue;
+        safe = (x - join_x_[j]).norm() - ri - p_.radius[j] > reach[c] + reach[k];
+      }
+      if (!safe) t_cut = std::min(t_cut, join_time_[i]);
+    }
+    if (t_cut >= t_next) {
+      pre = s;
+      break;
+    }
+    t_next = t_cut;  // the stone at fault joins exactly there; try the earlier ones again
+  }
+  for (std::size_t c = 0; c < cand.size(); ++c) {
+    const std::uint32_t i = cand[c];
+    if (join_time_[i] < t_next - eps) {
+      early.push_back(i);
+    } else {
+      p_.x[i] = x_keep[c];
+      p_.v[i] = v_keep[c];
+      p_.omega[i] = w_keep[c];
+      p_.q[i] = q_keep[c];
+    }
+  }
+  return t_next;
+}
+
 void OneWaySimulation::advance_with_contacts(double t1) {
   const OneWayModel& m = model_;
   auto loads = [this](std::size_t i, const Vec3& x, const Vec3& v, double t) {
@@ -81,9 +191,10 @@ void OneWaySimulation::advance_with_contacts(double t1) {
   };
   const double eps = 1e-12 * std::max(1.0, t1);
   double t = t_;
+  std::vector<std::uint32_t> cand, early;
   while (t < t1 - eps) {
-    double t_next = t1;
     bool any_active = false;
+    cand.clear();
     for (std::size_t i = 0; i < p_.size(); ++i) {
       StoneTrack& tr = tracks_[i];
       if (tr.status == StoneStatus::pending && tr.release_time <= t + eps) {
@@ -99,7 +210,7 @@ void OneWaySimulation::advance_with_contacts(double t1) {
         tr.submerged = m.water.present;
         record_entry(tr, join_x_[i], join_v_[i], join_time_[i]);
       } else if (!joined) {
-        t_next = std::min(t_next, std::max(join_time_[i], tr.release_time));
+        if (join_time_[i] < t1 - eps) cand.push_back(static_cast<std::uint32_t>(i));
         if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
           const double s = t - tr.release_time;
           const Vec3 v0 = join_v_[i] - (join_time_[i] - tr.release_time) * m.gravity;
@@ -109,13 +220,25 @@ void OneWaySimulation::advance_with_contacts(double t1) {
       }
       any_active |= p_.active[i] != 0;
     }
+    dem::AdvanceStats pre;
+    const double t_next = plan_joins(t, t1, cand, early, pre);
     if (any_active) {
       for (std::size_t i = 0; i < p_.size(); ++i)
         if (p_.active[i] != 0) flow_->begin_step(i, p_.x[i], p_.v[i], t);
-      add_outer_step(totals_, dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads),
-                     t_next - t);
+      dem::AdvanceStats st = dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads);
+      st.free_substeps += pre.free_substeps;
+      st.particle_steps += pre.particle_steps;
+      add_outer_step(totals_, st, t_next - t);
     } else {
       dem_state_.t = t_next;
+    }
+    // The stones that flew alone to t_next join now (their entry is recorded where it was).
+    for (const auto i : early) {
+      StoneTrack& tr = tracks_[i];
+      if (tr.status == StoneStatus::pending) tr.status = StoneStatus::moving;
+      p_.active[i] = 1;
+      tr.submerged = m.water.present;
+      record_entry(tr, join_x_[i], join_v_[i], join_time_[i]);
     }
     t = t_next;
     update_events(m.domain, p_, dem_state_, tracks_, rest_speed_, t);

@@ -43,8 +43,9 @@ struct RunControls {
   bool auto_end = true;          ///< until every stone has landed and rests, or exited
   double end_time = 0.0;         ///< fixed end [s] when !auto_end
   double frame_interval = 0.05;  ///< [s] of simulated time between recorded frames
-  /// Contacts: length of the DEM's outer steps [s] (advance() calls; also cut at water-entry
-  /// events). They run on the grid k x outer_step whatever the output cadence; a frame time off
+  /// Contacts: length of the DEM's outer steps [s] (advance() calls; cut at a water entry or
+  /// release only where something could meet the joining stone before the next grid time,
+  /// contact_run.cpp). They run on the grid k x outer_step whatever the output cadence; a frame time off
   /// that grid is recorded from a copy of the state advanced to it and then dropped, so output
   /// cadence never changes the integration.
   double outer_step = 0.01;
@@ -152,6 +153,8 @@ class OneWaySimulation {
  private:
   void advance_point_particles(double t1);
   void advance_with_contacts(double t1);  // contact_run.cpp
+  double plan_joins(double t, double t1, std::vector<std::uint32_t>& cand,
+                    std::vector<std::uint32_t>& early, dem::AdvanceStats& pre);
   /// DEM paths: advances on the outer-step grid to the next frame time, records the frame.
   void advance_frame_on_grid();
   /// The outer step of the DEM paths: time.outer_step with contacts; two-way: the coupled

@@ -98,6 +98,20 @@ inline GravityLoads gravity_loads(const Particles& p, const Vec3& g) {
 template <LoadFunction Loads>
 AdvanceStats advance(const DemModel& m, DemState& st, Particles& p, double dt_outer, Loads&& loads);
 
+/// Free flight of one stone that joins the DEM between two outer-step times (the run loop's
+/// water entry or release inside an outer step): stone i (p.active[i] == 0; p.x[i], p.v[i] its
+/// state at time t) is moved alone over dt on the free-flight sub-steps of advance() (step 4,
+/// with its load evaluated at t first), without any contact search. Returns its reach: the
+/// largest distance of its centre from the start, over the sub-step ends (the path is straight
+/// between them). The caller has to make sure that nothing could meet the stone within that
+/// reach (wall_gap, and the other stones); then activating it at t + dt gives the same state as
+/// a join at t followed by free flight. Adds its steps to s.
+template <LoadFunction Loads>
+double fly_alone(const DemModel& m, DemState& st, Particles& p, std::size_t i, double t, double dt,
+                 Loads&& loads, AdvanceStats& s);
+
+// dem::wall_gap (dem/forces.hpp): the gap between a stone and the bed or a side wall.
+
 }  // namespace riprap::dem
 
 #include "dem/advance_impl.hpp"

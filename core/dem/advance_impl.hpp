@@ -237,9 +237,12 @@ bool contact_phase(const DemModel& m, DemState& st, Particles& p, double t0, dou
 
 /// Free flight of stone i on its own sub-steps; false if it strayed from its straight line
 /// x0 + v0 (t - t0) by more than its predicted deviation `dev` (roll back).
+/// With `reach`, the largest distance of the centre from its start over the sub-step ends is
+/// stored there (the path is straight between them, so that is the largest over the whole step).
 template <class Loads>
 bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, double t0,
-                 double dt_outer, double dev, Loads& loads, AdvanceStats& s) {
+                 double dt_outer, double dev, Loads& loads, AdvanceStats& s,
+                 double* reach = nullptr) {
   st.force[i].setZero();
   st.torque[i].setZero();
   st.touching[i] = 0;
@@ -259,9 +262,11 @@ bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, d
   const double h = dt_outer / nd, hh = 0.5 * h;
   const Vec3 x0 = p.x[i], v0 = p.v[i], zero = Vec3::Zero();
   KickCoeff kc = kick_coeff(p, st, i, st.load[i], hh);
+  double reach2 = 0.0;
   for (std::int64_t k = 0; k < n; ++k) {
     half_kick(p, st, i, zero, zero, st.load[i], kc, hh);
     drift(p, i, h);
+    if (reach) reach2 = std::max(reach2, (p.x[i] - x0).squaredNorm());
     if ((p.x[i] - x0 - (static_cast<double>(k + 1) * h) * v0).squaredNorm() > dev * dev)
       return false;
     eval_load(st, p, i, t0 + static_cast<double>(k + 1) * h, loads);
@@ -273,6 +278,7 @@ bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, d
   s.particle_steps += n;
   s.dt_min = std::min(s.dt_min, h);
   s.dt_max = std::max(s.dt_max, h);
+  if (reach) *reach = std::sqrt(reach2);
   return true;
 }
 
@@ -381,6 +387,19 @@ AdvanceStats advance(const DemModel& m, DemState& st, Particles& p, double dt_ou
   s.contacts = st.contacts;
   if (!std::isfinite(s.dt_min)) s.dt_min = s.dt_max = dt_outer;
   return s;
+}
+
+template <LoadFunction Loads>
+double fly_alone(const DemModel& m, DemState& st, Particles& p, std::size_t i, double t, double dt,
+                 Loads&& loads, AdvanceStats& s) {
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw NumericalError("outer_step", "dem::fly_alone", "dt must be > 0 and finite");
+  st.resize(p);
+  detail::eval_load(st, p, i, t, loads);
+  double reach = 0.0;
+  detail::free_flight(m, st, p, i, t, dt, std::numeric_limits<double>::infinity(), loads, s,
+                      &reach);
+  return reach;
 }
 
 }  // namespace riprap::dem

@@ -8,11 +8,8 @@
 
 #include "dem/forces.hpp"
 
-namespace riprap::dem::detail {
+namespace riprap::dem {
 
-namespace {
-
-/// Smallest gap between stone i and any wall or the bed [m] (inf if there is none).
 double wall_gap(const DemModel& m, const Particles& p, std::uint32_t i) {
   const Vec3& x = p.x[i];
   const double r = p.radius[i];
@@ -26,7 +23,9 @@ double wall_gap(const DemModel& m, const Particles& p, std::uint32_t i) {
   return g;
 }
 
-}  // namespace
+}  // namespace riprap::dem
+
+namespace riprap::dem::detail {
 
 void classify(const DemModel& m, DemState& st, const Particles& p, const std::vector<double>& dev,
               double dt, bool all_contact) {

@@ -2,6 +2,13 @@
 // Contact force evaluation of one DEM substep (internal to dem/advance.hpp).
 #include "dem/dem_model.hpp"
 
+namespace riprap::dem {
+
+/// Smallest gap between stone i and the bed or a side wall [m] (inf if there is none).
+double wall_gap(const DemModel& m, const Particles& p, std::uint32_t i);
+
+}  // namespace riprap::dem
+
 namespace riprap::dem::detail {
 
 /// Zeroes and fills st.force / st.torque of the contact-mode members (st.members) with every

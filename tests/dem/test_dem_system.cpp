@@ -114,6 +114,71 @@ TEST(SubCycling, FreeFlightLandsWhereTheAnalyticTrajectorySays) {
   EXPECT_LT(static_cast<double>(total.contact_substeps), 0.2 * t_land / dtc);
 }
 
+TEST(SubCycling, StoneFlownAloneMatchesFreeFlightInsideAdvanceAndTheAnalyticVelocity) {
+  // dem::fly_alone (a stone joining between two outer-step times, contact_run.cpp) must give
+  // the state that advance() gives the same stone flying free, and the exact velocity of linear
+  // drag with a constant load: v(t) = v_T + (v0 - v_T) exp(-t/tau) (the half-kicks integrate it
+  // exactly for a frozen load).
+  const double r = 0.15, z0 = 6.0;
+  const Vec3 v0(0.3, 0.0, -0.2);
+  Particles a, b;
+  a.add_sphere(3, 0, Vec3(0, 0, z0), 2 * r, 2650);
+  b.add_sphere(3, 0, Vec3(0, 0, z0), 2 * r, 2650);
+  a.v[0] = b.v[0] = v0;
+  const DemModel m = make_dem_model(DemSpec{}, a);
+  DemState sa, sb;
+  const WaterLoad la{&a, 50.0}, lb{&b, 50.0};
+  const double dt = 0.01;
+  advance(m, sa, a, dt, la);  // active, alone: one chunk of free flight
+  b.active[0] = 0;            // not yet in the DEM: flown alone
+  AdvanceStats s;
+  const double reach = fly_alone(m, sb, b, 0, 0.0, dt, lb, s);
+  EXPECT_EQ(b.x[0], a.x[0]);
+  EXPECT_EQ(b.v[0], a.v[0]);
+  EXPECT_EQ(s.free_substeps, 1);
+  EXPECT_DOUBLE_EQ(reach, (b.x[0] - Vec3(0, 0, z0)).norm());
+  const ParticleLoad l = la(0, a.x[0], a.v[0], 0);
+  const double tau = (a.mass[0] + l.added_mass) / l.drag_coeff;
+  const Vec3 vt = l.fluid_velocity + l.force / l.drag_coeff;
+  const Vec3 v_exact = vt + (v0 - vt) * std::exp(-dt / tau);
+  EXPECT_LT((b.v[0] - v_exact).norm(), 1e-12 * vt.norm());
+}
+
+TEST(SubCycling, ReachOfAStoneFlownAloneCoversItsWholePath) {
+  // Thrown up at 3 m/s in still water, the stone rises 0.62 m (linear drag, tau = 0.89 s),
+  // turns and is back near its start after 1 s: its reach must be the largest distance over
+  // the sub-step ends (the discrete path's apex), not where it ends.
+  const double r = 0.15, z0 = 6.0, dt = 1.0;
+  const auto thrown = [&](Particles& p) {
+    p.add_sphere(3, 0, Vec3(0, 0, z0), 2 * r, 2650);
+    p.v[0] = Vec3(0, 0, 3.0);
+    p.active[0] = 0;
+  };
+  Particles p, q;
+  thrown(p);
+  thrown(q);
+  const DemModel m = make_dem_model(DemSpec{}, p);
+  DemState st, sq;
+  const WaterLoad load{&p, 50.0, 1000, Vec3::Zero()}, lq{&q, 50.0, 1000, Vec3::Zero()};
+  AdvanceStats s;
+  const double reach = fly_alone(m, st, p, 0, 0.0, dt, load, s);
+  ASSERT_GT(s.free_substeps, 3);
+  // The same sub-steps one at a time: the distance from the start after each.
+  const double h = dt / static_cast<double>(s.free_substeps);
+  double apex = 0.0;
+  for (std::int64_t k = 0; k < s.free_substeps; ++k) {
+    AdvanceStats sk;
+    fly_alone(m, sq, q, 0, static_cast<double>(k) * h, h, lq, sk);
+    apex = std::max(apex, (q.x[0] - Vec3(0, 0, z0)).norm());
+  }
+  const double end = (p.x[0] - Vec3(0, 0, z0)).norm();
+  std::printf("flown alone: reach %.6f m, discrete apex %.6f m, end %.6f m from the start\n", reach,
+              apex, end);
+  EXPECT_NEAR(apex, 0.62, 0.03);  // the analytic apex: v_T t + (v0 - v_T) tau (1 - e^(-t/tau))
+  EXPECT_NEAR(reach, apex, 1e-12);
+  EXPECT_GT(reach, 5.0 * end);
+}
+
 TEST(SubCycling, LargeStepWithStiffDragStaysStable) {
   // Semi-implicit drag: one step of 1 s with tau = 0.01 s relaxes to the terminal velocity
   // u_f + F/beta instead of blowing up (dt/tau = 100).
