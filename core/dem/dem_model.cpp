@@ -1,5 +1,6 @@
 #include "dem/dem_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -145,9 +146,13 @@ std::string describe(const AdvanceStats& s) {
 
 void DemState::resize(const Particles& p) {
   const std::size_t n = p.size();
+  // Masses and inertias are fixed once a stone is added (Particles), so only new stones need
+  // their inverses (this runs at every advance() call: over all stones it was 8 % of a
+  // 30 000-stone run).
+  const std::size_t n0 = std::min(inv_mass.size(), inv_inertia.size());
   inv_mass.resize(n);
   inv_inertia.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = n0; i < n; ++i) {
     inv_mass[i] = 1.0 / p.mass[i];
     inv_inertia[i] = 1.0 / p.inertia[i];
   }
