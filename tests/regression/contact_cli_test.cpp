@@ -304,3 +304,26 @@ TEST(ContactCli, QuarryRockOnTheBedHoldsWhereASphereRollsAndMovesNearIsbash) {
 }
 
 }  // namespace
+
+TEST(ContactCli, AStoneReleasedBetweenTwoOuterStepsMeetsTheStoneBelowItAtOnce) {
+  // The run loop joins a stone released inside an outer step at the next grid time, flown alone
+  // from its release state, only where nothing can meet it before then (contact_run.cpp,
+  // plan_joins). Here it cannot: a 0.1 m stone released at t = 0.255 s (half-way between two
+  // 0.01 s outer steps) 1.1 mm above another resting on the bed (centre at r = 0.05 m, static
+  // overlap about 1 um), at 1 m/s downwards, touches it after 1.1 mm / 1 m/s = 1.1 ms (gravity
+  // and drag change that by under 1 %). Flown alone to 0.26 s it would overlap it by about
+  // 4 mm, beyond the overlap guard (5 % of r = 2.5 mm), or miss the contact's start.
+  const Json s = run_scene("join_cut", R"({"water": {"depth": 5.0}, "current": {"mean_speed": 0.0},
+    "domain": {"x": [-5, 5], "y": [-5, 5]}, "time": {"end": 0.5},
+    "contact": {"model": "hertz_mindlin"},
+    "output": {"vtk": false, "hdf5": false, "report": false},
+    "release": {"preset": "explicit", "stones": [
+      {"position": [0, 0, 0.0501], "diameter": 0.1},
+      {"position": [0, 0, 0.1511], "diameter": 0.1, "velocity": [0, 0, -1],
+       "release_time": 0.255}]}})");
+  const auto& b = s["stones"][1];
+  ASSERT_TRUE(b["settling_time"].is_number()) << b.dump();
+  EXPECT_NEAR(b["settling_time"].get<double>(), 1.1e-3, 0.02e-3);
+  // It bounced off the stone below and rests on it, not in it.
+  EXPECT_GT(b["final_position"][2].get<double>(), 0.1501 - 0.05 * 0.05);
+}
