@@ -46,6 +46,7 @@ print(f"contact substeps {res['contact_substeps']}, contact particle-steps {res[
 base = json.load(open(base_file)) if os.path.exists(base_file) else {}
 ref = None
 for name, b in base.items():
+    if b.get("kind") == "scaling": continue  # bench/dem/scaling.sh's table, not a barge run
     if b["end"] == end and name != save:
         ref = (name, b)
 if ref:

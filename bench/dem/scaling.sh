@@ -48,4 +48,7 @@ def fit(ys):
 print(f"fitted exponent b (cost ~ N^b): wall time {fit([r[1] for r in rows]):.2f}, "
       f"contact particle-steps {fit([r[2] for r in rows]):.2f}, all particle-steps {fit([r[3] for r in rows]):.2f} "
       f"(baseline: linear, b = 1)")
+(n1, w1), (n2, w2) = (rows[1][0], rows[1][1]), (rows[2][0], rows[2][1])
+print(f"local exponent of the wall time between {n1} and {n2} stones: "
+      f"{math.log(w2 / w1) / math.log(n2 / n1):.2f}")
 PY
