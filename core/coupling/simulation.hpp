@@ -45,9 +45,9 @@ struct RunControls {
   double frame_interval = 0.05;  ///< [s] of simulated time between recorded frames
   /// Contacts: length of the DEM's outer steps [s] (advance() calls; cut at a water entry or
   /// release only where something could meet the joining stone before the next grid time,
-  /// contact_run.cpp). They run on the grid k x outer_step whatever the output cadence; a frame time off
-  /// that grid is recorded from a copy of the state advanced to it and then dropped, so output
-  /// cadence never changes the integration.
+  /// contact_run.cpp). They run on the grid k x outer_step whatever the output cadence; a frame
+  /// time off that grid is recorded from a copy of the state advanced to it and then dropped, so
+  /// output cadence never changes the integration.
   double outer_step = 0.01;
 };
 
