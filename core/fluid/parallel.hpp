@@ -5,8 +5,14 @@
 // paravirtualised machine each region costs a futex system call (several microseconds) even on
 // one thread: with a few hundred regions per step (the coarse multigrid levels, the CG vector
 // updates) that was 10 % of a step on the 0.5 m benchmark grid. These helpers run a plain loop
-// unless the loop is large (kParallelMinNodes) and more than one thread is available.
+// unless the loop is large (kParallelMinNodes) and the team has more than one thread.
+//
+// The thread count never changes a result: what a loop computes depends on its size only.
+// Above kParallelMinNodes Gauss-Seidel is red-black (stencil.cpp) and a sum adds one partial sum
+// per plane in plane order, on one thread or on several; below it both are the plain serial
+// loops. The team size is chosen per fluid step (thread_team.hpp) and set with ScopedTeam.
 #include <cstddef>
+#include <vector>
 
 #include <omp.h>
 
@@ -14,16 +20,43 @@
 
 namespace riprap::fluid {
 
+namespace detail {
+/// Team size of the fluid loops started on this thread; 0 = omp_get_max_threads().
+inline thread_local int team = 0;
+}  // namespace detail
+
+/// Threads a large fluid loop started on this thread uses.
+inline int team_size() {
+  return detail::team > 0 ? detail::team : omp_get_max_threads();
+}
+
+/// Sets the team size of the fluid loops on this thread for its lifetime (n > 0).
+class ScopedTeam {
+ public:
+  explicit ScopedTeam(int n) : saved_(detail::team) { detail::team = n; }
+  ~ScopedTeam() { detail::team = saved_; }
+  ScopedTeam(const ScopedTeam&) = delete;
+  ScopedTeam& operator=(const ScopedTeam&) = delete;
+
+ private:
+  int saved_;
+};
+
+/// True when a loop over `nodes` nodes takes the large-loop arithmetic (red-black, plane sums).
+inline bool large_loop(std::size_t nodes) {
+  return nodes > kParallelMinNodes;
+}
+
 /// True when a loop over `nodes` nodes should run under OpenMP.
 inline bool run_parallel(std::size_t nodes) {
-  return nodes > kParallelMinNodes && omp_get_max_threads() > 1;
+  return large_loop(nodes) && team_size() > 1;
 }
 
 /// body(k, j) for k in [0, nk), j in [0, nj) (rows of a box), static schedule when parallel.
 template <class Body>
 void for_rows(int nk, int nj, std::size_t nodes, Body&& body) {
   if (run_parallel(nodes)) {
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) num_threads(team_size())
     for (int k = 0; k < nk; ++k)
       for (int j = 0; j < nj; ++j) body(k, j);
     return;
@@ -36,7 +69,7 @@ void for_rows(int nk, int nj, std::size_t nodes, Body&& body) {
 template <class Body>
 void for_planes(int nk, std::size_t nodes, Body&& body) {
   if (run_parallel(nodes)) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(team_size())
     for (int k = 0; k < nk; ++k) body(k);
     return;
   }
@@ -44,17 +77,26 @@ void for_planes(int nk, std::size_t nodes, Body&& body) {
 }
 
 /// Sums over rows: body(k, j, s0, s1) adds to the two accumulators; returns them in s0, s1.
+/// Small loops: one running sum over all rows. Large loops: one running sum per plane k (its
+/// rows in order), then the planes' sums in order; the same bits on any number of threads.
 template <class Body>
 void sum_rows(int nk, int nj, std::size_t nodes, double& s0, double& s1, Body&& body) {
   double a = 0.0, b = 0.0;
-  if (run_parallel(nodes)) {
-#pragma omp parallel for collapse(2) reduction(+ : a, b) schedule(static)
+  if (!large_loop(nodes)) {
     for (int k = 0; k < nk; ++k)
       for (int j = 0; j < nj; ++j) body(k, j, a, b);
-  } else {
-    for (int k = 0; k < nk; ++k)
-      for (int j = 0; j < nj; ++j) body(k, j, a, b);
+    s0 = a, s1 = b;
+    return;
   }
+  thread_local std::vector<double> scratch;
+  scratch.assign(2 * std::size_t(nk), 0.0);
+  double* part = scratch.data();  // not the thread_local itself: workers would see their own
+  for_planes(nk, nodes, [&](int k) {
+    double pa = 0.0, pb = 0.0;
+    for (int j = 0; j < nj; ++j) body(k, j, pa, pb);
+    part[2 * k] = pa, part[2 * k + 1] = pb;
+  });
+  for (int k = 0; k < nk; ++k) a += part[2 * k], b += part[2 * k + 1];
   s0 = a, s1 = b;
 }
 

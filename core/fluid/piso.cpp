@@ -36,7 +36,7 @@ void check_spec(const FluidSpec& s) {
 }  // namespace
 
 FluidSolver::FluidSolver(const FluidSpec& spec)
-    : spec_(spec), grid_((check_spec(spec), spec.grid)) {
+    : spec_(spec), grid_((check_spec(spec), spec.grid)), team_(omp_get_max_threads()) {
   const Current current(spec.current, grid_.n[2] * grid_.h[2]);
   bc_ = Boundaries(grid_, spec.boundary, current);
   steady_bc_ = spec.current.ramp_time <= 0.0;
@@ -167,6 +167,7 @@ double FluidSolver::next_dt() const {
 
 StepStats FluidSolver::step(double dt) {
   StepStats st;
+  const ScopedTeam team(team_.next());
   {
     ScopedTimer total(st.t_total);
     if (!(dt > 0.0)) dt = next_dt();
@@ -203,6 +204,7 @@ StepStats FluidSolver::step(double dt) {
     // 5. guards
     check_guards(dt, st);
   }
+  team_.record(st.t_total);
   return st;
 }
 

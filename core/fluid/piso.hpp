@@ -31,11 +31,13 @@
 //      solves to the absolute tolerance, the first to rel_tol as in OpenFOAM's pFinal.
 //   5. Guards: NaN or Inf in u or p, CFL above cfl_max, |div(eps u)| dt / eps above
 //      divergence_max: NumericalError naming the cell (i, j, k).
-// Linear solvers: momentum Gauss-Seidel (lexicographic on one thread, red-black on several);
+// Linear solvers: momentum Gauss-Seidel (lexicographic up to kParallelMinNodes, red-black above,
+// on any number of threads);
 // pressure multigrid-preconditioned CG (pressure_solver.hpp), coarse operators rebuilt once
 // per step (a_P, hence rAU, is the same in both correctors, so later correctors rebuild only
 // the right-hand side of the pressure equation).
-// Loops run under OpenMP only above kParallelMinNodes and with more than one thread
+// Loops run under OpenMP only above kParallelMinNodes and with more than one thread, the team
+// size chosen per step from wall times (thread_team.hpp); no result depends on it
 // (parallel.hpp). A steady boundary (no ramp) is applied once: the boundary nodes and the
 // ghosts refilled after each step stay valid for the next one.
 // Not implemented: periodic boundaries, a second-order time scheme, retrying a rejected step,
@@ -51,6 +53,7 @@
 #include "fluid/grid.hpp"
 #include "fluid/pressure_solver.hpp"
 #include "fluid/stencil.hpp"
+#include "fluid/thread_team.hpp"
 
 namespace riprap::fluid {
 
@@ -98,6 +101,9 @@ class FluidSolver {
   double next_dt() const;
   /// Advance one step of `dt` (<= 0: next_dt()). Throws NumericalError from the guards.
   StepStats step(double dt = 0.0);
+  /// The per-step thread choice (thread_team.hpp); `threads().fix(n)` pins n threads.
+  ThreadTeam& threads() { return team_; }
+  const ThreadTeam& threads() const { return team_; }
   double time() const { return time_; }
 
   /// Trilinear velocity at x [m/s] (walls and ghosts included, so no-slip gives 0 on a wall).
@@ -154,6 +160,7 @@ class FluidSolver {
   double rate_ = -1.0;  ///< CFL rate max(|u|/dx + ...) [1/s] of the last guard pass; < 0: stale
   bool transpose_term_ = false, first_step_ = true;
   bool steady_bc_ = true;  ///< boundary values independent of time (no ramp): no refill needed
+  ThreadTeam team_;        ///< threads per step (never part of the state: no result depends on it)
 };
 
 template <class F>

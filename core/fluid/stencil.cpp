@@ -17,7 +17,7 @@ void Stencil7::resize(const Box& bx) {
 namespace {
 
 // Lexicographic Gauss-Seidel, forward or backward: one pass over memory instead of the two a
-// red-black sweep needs; used when a single thread runs the loop.
+// red-black sweep needs; used up to kParallelMinNodes, whatever the thread count.
 void lex_gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<double>& bb,
                       bool backward) {
   const Box& bx = a.box;
@@ -66,25 +66,24 @@ void gauss_seidel(const Stencil7& a, std::vector<double>& x, const std::vector<d
                   bool reverse) {
   const Box& bx = a.box;
   const std::vector<double>& bb = rhs ? *rhs : a.b;
-  if (!run_parallel(bx.real_size())) {
+  if (!large_loop(bx.real_size())) {
     lex_gauss_seidel(a, x, bb, reverse);
     return;
   }
+  // Red-black: a node of one colour reads only nodes of the other, so the rows of a pass can run
+  // in any order and on any number of threads with the same result.
   const std::ptrdiff_t sx = bx.sx(), sxy = bx.sxy();
   for (int pass = 0; pass < 2; ++pass) {
     const int colour = reverse ? 1 - pass : pass;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int k = 0; k < bx.n[2]; ++k) {
-      for (int j = 0; j < bx.n[1]; ++j) {
-        const int i0 = (colour + j + k) & 1;
-        std::ptrdiff_t c = bx.id(i0, j, k);
-        for (int i = i0; i < bx.n[0]; i += 2, c += 2) {
-          const double s = bb[c] + a.aw[c] * x[c - 1] + a.ae[c] * x[c + 1] + a.as[c] * x[c - sx] +
-                           a.an[c] * x[c + sx] + a.ab[c] * x[c - sxy] + a.at[c] * x[c + sxy];
-          x[c] = s / a.ap[c];
-        }
+    for_rows(bx.n[2], bx.n[1], bx.real_size(), [&](int k, int j) {
+      const int i0 = (colour + j + k) & 1;
+      std::ptrdiff_t c = bx.id(i0, j, k);
+      for (int i = i0; i < bx.n[0]; i += 2, c += 2) {
+        const double s = bb[c] + a.aw[c] * x[c - 1] + a.ae[c] * x[c + 1] + a.as[c] * x[c - sx] +
+                         a.an[c] * x[c + sx] + a.ab[c] * x[c - sxy] + a.at[c] * x[c + sxy];
+        x[c] = s / a.ap[c];
       }
-    }
+    });
   }
 }
 

@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
 #include "common/error.hpp"
+#include "fluid/parallel.hpp"
 #include "fluid_cases.hpp"
 
 namespace riprap::fluid {
@@ -211,23 +213,23 @@ TEST(FluidKernels, FastInteriorKernelMatchesReferenceKernel) {
 namespace riprap::fluid {
 namespace {
 
-TEST(FluidKernels, TwoThreadsMatchOneThread) {
-  // Above kParallelMinNodes the loops run under OpenMP and Gauss-Seidel switches to red-black
-  // ordering: the flow must agree with the serial run to the solver tolerances.
-  std::array<std::vector<double>, 2> w;
-  const int saved = omp_get_max_threads();
+TEST(FluidKernels, TwoThreadsGiveTheSameBitsAsOneThread) {
+  // Above kParallelMinNodes the loops run under OpenMP. The result must not depend on the thread
+  // count (docs/outputs.md, Determinism): red-black Gauss-Seidel and plane-wise sums on one thread
+  // and on two alike (parallel.hpp). Every velocity and pressure value is compared bit for bit.
+  std::array<std::vector<double>, 2> w, p;
   for (int t = 0; t < 2; ++t) {
-    omp_set_num_threads(t + 1);
     FluidSpec s = test::box_spec(4.0, 3.0, 3.0, 0.1, 1e-3);  // 40 x 30 x 30 = 36,000 cells
     s.boundary.face[0] = FaceBc{BcType::inlet};
     s.boundary.face[1] = FaceBc{BcType::outlet};
     s.current.mean_speed = 1.0;
     s.pressure.tolerance = 1e-9;
-    s.pressure.rel_tol = 0.0;  // the first corrector's stopping point depends on the ordering
     s.momentum_tolerance = 1e-10;
     s.momentum_max_sweeps = 50;
     FluidSolver fs(s);
     ASSERT_GT(fs.grid().cell_count(), kParallelMinNodes);
+    fs.threads().fix(t + 1);
+    const ScopedTeam outside(t + 1);  // the same for calls outside step()
     fs.set_velocity([](const Vec3&) { return Vec3(1.0, 0.0, 0.0); });
     const Grid& g = fs.grid();
     for (int k = 0; k < g.n[2]; ++k)
@@ -235,16 +237,75 @@ TEST(FluidKernels, TwoThreadsMatchOneThread) {
         for (int i = 15; i < 25; ++i)
           fs.sources().body_force[g.cell_index(i, j, k)] = Vec3(0.0, 0.0, -0.8);
     for (int n = 0; n < 3; ++n) fs.step(0.02);
-    w[std::size_t(t)] = fs.fields().u[2];
+    for (int c = 0; c < 3; ++c)
+      w[std::size_t(t)].insert(w[std::size_t(t)].end(), fs.fields().u[c].begin(),
+                               fs.fields().u[c].end());
+    p[std::size_t(t)] = fs.fields().p;
   }
-  omp_set_num_threads(saved);
-  double diff = 0.0, scale = 0.0;
+  if (omp_get_max_threads() < 2) GTEST_SKIP() << "one thread available";
+  double scale = 0.0;
+  std::size_t differ = 0;
   for (std::size_t q = 0; q < w[0].size(); ++q) {
-    diff = std::max(diff, std::abs(w[0][q] - w[1][q]));
     scale = std::max(scale, std::abs(w[0][q]));
+    if (std::memcmp(&w[0][q], &w[1][q], sizeof(double)) != 0) ++differ;
   }
-  EXPECT_GT(scale, 1e-3);
-  EXPECT_LT(diff, 1e-6 * scale);
+  for (std::size_t q = 0; q < p[0].size(); ++q)
+    if (std::memcmp(&p[0][q], &p[1][q], sizeof(double)) != 0) ++differ;
+  EXPECT_GT(scale, 0.5);  // the flow is not trivially zero
+  EXPECT_EQ(differ, 0u) << "values that differ between one and two threads";
+}
+
+TEST(ThreadTeam, LeavesTheTeamWhenItIsSlowerAndBacksOff) {
+  // A loaded machine: the team's steps take 40 times one thread's. After the first probe (one
+  // untimed warm-up step, one timed step) the solver is back on one thread, and the next probes
+  // come after 8, 16, 32 ... steps, at most kMaxInterval.
+  ThreadTeam t(2);
+  std::vector<int> probe_at;
+  int step = 0;
+  for (; step < 2000; ++step) {
+    const int n = t.next();
+    if (n == 2 && (probe_at.empty() || probe_at.back() < step - 2)) probe_at.push_back(step);
+    t.record(n == 2 ? 0.8 : 0.02);
+  }
+  ASSERT_GE(probe_at.size(), 4u);
+  EXPECT_EQ(probe_at[0], ThreadTeam::kFirstProbe);
+  EXPECT_EQ(probe_at[1] - probe_at[0], 2 + 2 * ThreadTeam::kFirstProbe);
+  EXPECT_EQ(probe_at[2] - probe_at[1], 1 + 4 * ThreadTeam::kFirstProbe);
+  EXPECT_EQ(probe_at.back() - probe_at[probe_at.size() - 2], 1 + ThreadTeam::kMaxInterval);
+  // steps on the slow team: at most 2 for the first probe, 1 for each later one
+  EXPECT_EQ(t.team_steps(), t.probes() + 1);
+}
+
+TEST(ThreadTeam, StaysOnTheTeamWhileItIsFaster) {
+  ThreadTeam t(2);
+  int on_team = 0;
+  for (int step = 0; step < 200; ++step) {
+    const int n = t.next();
+    on_team += n == 2;
+    t.record(n == 2 ? 0.012 : 0.02);  // the team takes 60 % of one thread's time
+  }
+  EXPECT_EQ(t.probes(), 1);
+  EXPECT_EQ(on_team, 200 - ThreadTeam::kFirstProbe);
+  // the machine gets loaded: the next slow step sends the solver back to one thread
+  t.record(0.5);
+  EXPECT_EQ(t.next(), 1);
+}
+
+TEST(ThreadTeam, FixedCountAndOneThreadMachine) {
+  ThreadTeam t(2);
+  t.fix(2);
+  for (int s = 0; s < 10; ++s) {
+    EXPECT_EQ(t.next(), 2);
+    t.record(1.0);
+  }
+  t.fix(8);
+  EXPECT_EQ(t.next(), 2);  // capped at the full team
+  ThreadTeam one(1);
+  for (int s = 0; s < 10; ++s) {
+    EXPECT_EQ(one.next(), 1);
+    one.record(0.01);
+  }
+  EXPECT_EQ(one.probes(), 0);
 }
 
 }  // namespace
