@@ -12,10 +12,12 @@
 // per plane in plane order, on one thread or on several; below it both are the plain serial
 // loops. The team size is chosen per fluid step (thread_team.hpp) and set with ScopedTeam.
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include <omp.h>
 
+#include "common/timer.hpp"
 #include "fluid/grid.hpp"
 
 namespace riprap::fluid {
@@ -23,6 +25,10 @@ namespace riprap::fluid {
 namespace detail {
 /// Team size of the fluid loops started on this thread; 0 = omp_get_max_threads().
 inline thread_local int team = 0;
+/// Wall-clock time (wall_seconds()) after which the loops of this thread run on one thread.
+inline thread_local double deadline = std::numeric_limits<double>::infinity();
+/// Set when a loop found the deadline passed.
+inline thread_local bool cut = false;
 }  // namespace detail
 
 /// Threads a large fluid loop started on this thread uses.
@@ -30,16 +36,25 @@ inline int team_size() {
   return detail::team > 0 ? detail::team : omp_get_max_threads();
 }
 
-/// Sets the team size of the fluid loops on this thread for its lifetime (n > 0).
+/// Sets the team size of the fluid loops on this thread for its lifetime (n > 0). Past
+/// `deadline` (wall_seconds()) the loops go on on one thread: a team that waits for a
+/// descheduled thread costs at most the time to the deadline and one region.
 class ScopedTeam {
  public:
-  explicit ScopedTeam(int n) : saved_(detail::team) { detail::team = n; }
-  ~ScopedTeam() { detail::team = saved_; }
+  explicit ScopedTeam(int n, double deadline = std::numeric_limits<double>::infinity())
+      : team_(detail::team), deadline_(detail::deadline), cut_(detail::cut) {
+    detail::team = n, detail::deadline = deadline, detail::cut = false;
+  }
+  ~ScopedTeam() { detail::team = team_, detail::deadline = deadline_, detail::cut = cut_; }
   ScopedTeam(const ScopedTeam&) = delete;
   ScopedTeam& operator=(const ScopedTeam&) = delete;
+  /// True when a loop found the deadline passed and the rest ran on one thread.
+  bool cut() const { return detail::cut; }
 
  private:
-  int saved_;
+  int team_;
+  double deadline_;
+  bool cut_;
 };
 
 /// True when a loop over `nodes` nodes takes the large-loop arithmetic (red-black, plane sums).
@@ -49,7 +64,13 @@ inline bool large_loop(std::size_t nodes) {
 
 /// True when a loop over `nodes` nodes should run under OpenMP.
 inline bool run_parallel(std::size_t nodes) {
-  return large_loop(nodes) && team_size() > 1;
+  if (!large_loop(nodes) || team_size() <= 1) return false;
+  if (detail::deadline < std::numeric_limits<double>::infinity() &&
+      wall_seconds() > detail::deadline) {
+    detail::team = 1, detail::cut = true;
+    return false;
+  }
+  return true;
 }
 
 /// body(k, j) for k in [0, nk), j in [0, nj) (rows of a box), static schedule when parallel.

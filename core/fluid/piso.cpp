@@ -167,7 +167,7 @@ double FluidSolver::next_dt() const {
 
 StepStats FluidSolver::step(double dt) {
   StepStats st;
-  const ScopedTeam team(team_.next());
+  const ScopedTeam team(team_.next(), wall_seconds() + team_.allowance());
   {
     ScopedTimer total(st.t_total);
     if (!(dt > 0.0)) dt = next_dt();
@@ -204,7 +204,7 @@ StepStats FluidSolver::step(double dt) {
     // 5. guards
     check_guards(dt, st);
   }
-  team_.record(st.t_total);
+  team_.record(st.t_total, team.cut());
   return st;
 }
 

@@ -1,6 +1,7 @@
 #include "fluid/thread_team.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace riprap::fluid {
 namespace {
@@ -18,7 +19,12 @@ int ThreadTeam::next() const {
   return on_team_ ? max_ : 1;
 }
 
-void ThreadTeam::record(double wall_s) {
+double ThreadTeam::allowance() const {
+  if (next() <= 1 || one_s_ <= 0.0) return std::numeric_limits<double>::infinity();
+  return kCut * one_s_;
+}
+
+void ThreadTeam::record(double wall_s, bool cut) {
   if (fixed_ > 0 || max_ == 1) return;
   if (!on_team_) {
     one_s_ = smooth(one_s_, wall_s);
@@ -33,13 +39,13 @@ void ThreadTeam::record(double wall_s) {
     return;
   }
   ++team_steps_;
-  if (warmup_ > 0) {
+  if (warmup_ > 0 && !cut) {
     --warmup_;
     return;
   }
   team_s_ = smooth(team_s_, wall_s);
   if (probing_ > 0) --probing_;
-  if (team_s_ < kGain * one_s_) {
+  if (!cut && team_s_ < kGain * one_s_) {
     if (probing_ == 0) interval_ = kFirstProbe;  // a good probe resets the back-off
     return;
   }

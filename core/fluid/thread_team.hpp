@@ -11,7 +11,10 @@
 //
 // The rule: start on one thread; after a few steps try the full team for a probe; keep it
 // while its steps are at least kGain times faster than one thread's, otherwise go back to one
-// thread and try again after twice as many steps (up to kMaxInterval). The choice never changes
+// thread and try again after twice as many steps (up to kMaxInterval). A team step has a
+// deadline of kCut times a one-thread step: past it the rest of the step runs on one thread
+// (parallel.hpp, ScopedTeam) and counts as a failed probe, so a probe on a loaded machine costs
+// about two one-thread steps, not the 1-10 s a stalled team step took. The choice never changes
 // a result (parallel.hpp: the arithmetic of a loop depends on its size only).
 namespace riprap::fluid {
 
@@ -20,6 +23,7 @@ class ThreadTeam {
   static constexpr int kFirstProbe = 4;     ///< one-thread steps before the first probe
   static constexpr int kMaxInterval = 256;  ///< most one-thread steps between probes
   static constexpr double kGain = 0.9;      ///< the team must take below this share of the time
+  static constexpr double kCut = 2.0;       ///< team step deadline, in one-thread steps
 
   /// max_threads: the full team (omp_get_max_threads()).
   explicit ThreadTeam(int max_threads);
@@ -28,8 +32,11 @@ class ThreadTeam {
   void fix(int n) { fixed_ = n; }
   /// Threads for the next step.
   int next() const;
-  /// The wall seconds of the step just run with next() threads.
-  void record(double wall_s);
+  /// Wall seconds a step on next() threads may take before it goes on on one thread (infinite
+  /// on one thread or with no one-thread time yet).
+  double allowance() const;
+  /// The wall seconds of the step just run with next() threads; cut: it hit its allowance.
+  void record(double wall_s, bool cut = false);
 
   int max_threads() const { return max_; }
   int probes() const { return probes_; }          ///< probes of the full team so far

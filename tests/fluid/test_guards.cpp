@@ -291,6 +291,34 @@ TEST(ThreadTeam, StaysOnTheTeamWhileItIsFaster) {
   EXPECT_EQ(t.next(), 1);
 }
 
+TEST(ThreadTeam, ATeamStepPastItsDeadlineGoesOnOnOneThread) {
+  // The deadline: a large loop after it runs serially and marks the step cut.
+  const std::size_t large = kParallelMinNodes + 1;
+  {
+    const ScopedTeam team(2, wall_seconds() + 3600.0);
+    EXPECT_TRUE(run_parallel(large));
+    EXPECT_FALSE(team.cut());
+  }
+  {
+    const ScopedTeam team(2, wall_seconds() - 1.0);
+    EXPECT_FALSE(run_parallel(large));
+    EXPECT_TRUE(team.cut());
+    EXPECT_EQ(team_size(), 1);
+  }
+  EXPECT_FALSE(detail::cut);  // restored
+  // The governor: a team step gets kCut one-thread steps; a cut step is a failed probe.
+  ThreadTeam t(2);
+  for (int s = 0; s < ThreadTeam::kFirstProbe; ++s) {
+    EXPECT_EQ(t.allowance(), std::numeric_limits<double>::infinity());
+    t.record(0.02);
+  }
+  ASSERT_EQ(t.next(), 2);
+  EXPECT_DOUBLE_EQ(t.allowance(), ThreadTeam::kCut * 0.02);
+  t.record(0.041, true);  // the warm-up step, cut: back to one thread at once
+  EXPECT_EQ(t.next(), 1);
+  EXPECT_EQ(t.team_steps(), 1);
+}
+
 TEST(ThreadTeam, FixedCountAndOneThreadMachine) {
   ThreadTeam t(2);
   t.fix(2);
