@@ -104,6 +104,8 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
   in.water = sc.water.present;
   in.water_density = sc.water.density;
   in.gravity = sc.gravity.norm();
+  const scene::CouplingDecision decision = scene::decide_coupling(sc, stones);
+  in.auto_fallback = decision.fallback;
   auto fid = coupling::choose_fidelity(in, stones, sim.terminal_speeds());
   if (const coupling::TwoWayCoupler* tw = sim.two_way()) {
     const auto& g = tw->solver().grid();
@@ -112,9 +114,7 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
         "two_way ({}): volume-averaged Navier-Stokes (PISO) on a {} x {} x {} grid of {:.3g} m "
         "cells, stones mapped with a {} and the drag exchanged both ways; {} stones released "
         "together, fall-out height Z_f = {:.1f} m (Bush et al. 2003)",
-        sc.fluid.coupling == coupling::CouplingRequest::two_way ? "requested"
-                                                                : "auto: collective cloud",
-        g.n[0], g.n[1], g.n[2], g.h[0],
+        decision.reason, g.n[0], g.n[1], g.n[2], g.h[0],
         sc.fluid.mapping == coupling::MapMode::kernel ? "stone-sized Gaussian kernel"
                                                       : "centre-cell mapping",
         fid.group_size, fid.fallout_height);

@@ -216,7 +216,8 @@ void judge_plume(FidelityChoice& c, const std::vector<ClassAcc>& acc) {
   }
 }
 
-std::string verdict_text(const FidelityChoice& c, CouplingRequest request) {
+std::string verdict_text(const FidelityChoice& c, const FidelityInput& in) {
+  const CouplingRequest request = in.request;
   if (c.recommended == "one_way") {
     return fmt::format(
         "within the {:.0f} % tolerance on drift, so a prescribed current is accurate",
@@ -228,8 +229,9 @@ std::string verdict_text(const FidelityChoice& c, CouplingRequest request) {
       100.0 * c.tolerance,
       request == CouplingRequest::one_way
           ? "one_way was requested"
-          : "auto does not pick two-way in this version (run it with --set "
-            "fluid.coupling=two_way; docs/two_way.md)");
+          : "auto cannot run two-way here: " + (in.auto_fallback.empty()
+                                                    ? std::string("the caller ran the one-way tier")
+                                                    : in.auto_fallback));
 }
 
 std::string range_of(const std::vector<ClassVerdict>& v, double ClassVerdict::*field,
@@ -341,7 +343,7 @@ FidelityChoice choose_fidelity(const FidelityInput& in, const std::vector<StoneI
   }
   c.recommended = c.max_drift_change > c.tolerance ? "two_way" : "one_way";
   c.cloud_effects_ignored = c.recommended != c.coupling;
-  const std::string verdict = verdict_text(c, in.request);
+  const std::string verdict = verdict_text(c, in);
   if (c.release == ReleaseKind::compact) {
     c.reason = fmt::format(
         "one_way: {} stones released within {:.1f} s (less than their {:.1f} s fall time) "

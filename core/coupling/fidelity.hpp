@@ -117,6 +117,9 @@ struct FidelityInput {
   double water_density = 1000.0;  ///< [kg/m^3]
   double gravity = 9.81;          ///< |g| [m/s^2]
   double tolerance = kDriftTolerance;
+  /// request auto and one-way runs although the criterion asks for two-way: why (e.g. "the
+  /// domain is unbounded"); empty: auto ran what the criterion asks for
+  std::string auto_fallback;
 };
 
 FidelityChoice choose_fidelity(const FidelityInput& in, const std::vector<StoneInit>& stones,

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "common/error.hpp"
 #include "coupling/turbulence/dispersion.hpp"
 #include "coupling/turbulence/nezu_nakagawa.hpp"
@@ -79,37 +81,21 @@ coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_coun
 
 namespace riprap::scene {
 
-// "auto" keeps one-way in this version: a two-way run cannot be resumed from a checkpoint yet
-// (the solver's fields are not in it) and the paper samples take minutes, not the 60 s goal.
-// Set to true when both are done; the cloud test below is then the auto rule.
-constexpr bool kAutoPicksTwoWay = false;
+namespace {
 
-bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stones) {
-  if (!s.water.present || stones.empty()) return false;
-  if (s.fluid.coupling == coupling::CouplingRequest::two_way) return true;
-  if (s.fluid.coupling == coupling::CouplingRequest::one_way) return false;
-  if (!kAutoPicksTwoWay) return false;
-  // auto: the cloud test of the fidelity verdict (seam for its `recommended` coupling)
-  const coupling::OneWayModel m = make_one_way_model(s);
-  std::vector<double> w_s(stones.size());
-  for (std::size_t i = 0; i < stones.size(); ++i) {
-    const double d = stones[i].diameter;
-    w_s[i] = coupling::terminal_speed(m, {d, stones[i].density * sphere_volume(d)});
-  }
-  return coupling::choose_fidelity(s.fluid.coupling, stones, w_s, s.water.depth, true)
-      .cloud_effects_ignored;
+// The grid box of a two-way run: the stone domain (x, y) from the lowest bed point under it to
+// the surface, and its cell size (scene.hpp). Empty string: it fits; otherwise why not.
+struct GridBox {
+  Vec3 origin = Vec3::Zero(), length = Vec3::Zero();
+  double h = 0.0;
+};
+
+bool bounded(const coupling::Box2& dom) {
+  return dom.x1 - dom.x0 < 1e6 && dom.y1 - dom.y0 < 1e6;
 }
 
-coupling::TwoWaySetup make_two_way_setup(const Scene& s,
-                                         const std::vector<coupling::StoneInit>& stones) {
-  coupling::TwoWaySetup tw;
-  tw.enabled = wants_two_way(s, stones);
-  if (!tw.enabled) return tw;
+GridBox grid_box(const Scene& s, const std::vector<coupling::StoneInit>& stones) {
   const coupling::Box2& dom = s.domain;
-  if (!(dom.x1 - dom.x0 < 1e6 && dom.y1 - dom.y0 < 1e6))
-    throw InputError("/domain", "unbounded",
-                     "two-way coupling needs a bounded domain (\"x\": [x0, x1], \"y\": [y0, y1]) "
-                     "for its grid box");
   // lowest bed point under the box (a slope or heightmap may go below z = 0)
   double z_low = 0.0;
   for (int i = 0; i <= 64; ++i)
@@ -118,21 +104,92 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
       const double y = dom.y0 + (dom.y1 - dom.y0) * j / 64.0;
       z_low = std::min(z_low, s.bed.surface.height(x, y));
     }
-  const Vec3 length(dom.x1 - dom.x0, dom.y1 - dom.y0, s.water.depth - z_low);
-  double h = s.fluid.cell_size;
-  if (h <= 0.0) {  // auto (scene.hpp)
+  GridBox g;
+  g.origin = Vec3(dom.x0, dom.y0, z_low);
+  g.length = Vec3(dom.x1 - dom.x0, dom.y1 - dom.y0, s.water.depth - z_low);
+  g.h = s.fluid.cell_size;
+  if (g.h <= 0.0) {  // auto (scene.hpp)
     std::vector<double> d;
     for (const auto& st : stones) d.push_back(st.diameter);
     std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
     const double d50 = d[d.size() / 2];
-    h = std::max(2.0 * d50, std::cbrt(length.x() * length.y() * length.z() / 60000.0));
+    g.h = std::max(2.0 * d50, std::cbrt(g.length.x() * g.length.y() * g.length.z() / 60000.0));
   }
+  return g;
+}
+
+bool too_few_cells(const GridBox& g) {
   for (int a = 0; a < 3; ++a)
-    if (length[a] / h < 1.5)
-      throw InputError("/fluid/cell_size", std::to_string(h) + " m",
-                       "a cell size that gives at least 2 cells along x, y and the depth");
+    if (g.length[a] / g.h < 1.5) return true;
+  return false;
+}
+
+}  // namespace
+
+CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::StoneInit>& stones) {
+  CouplingDecision d;
+  if (!s.water.present || stones.empty()) return d;
+  if (s.fluid.coupling == coupling::CouplingRequest::two_way) return {true, "requested", ""};
+  if (s.fluid.coupling == coupling::CouplingRequest::one_way) return d;
+  // auto: the cloud/plume criterion of the fidelity verdict (coupling/fidelity.hpp)
+  const coupling::OneWayModel m = make_one_way_model(s);
+  std::vector<double> w_s(stones.size());
+  for (std::size_t i = 0; i < stones.size(); ++i) {
+    const double dia = stones[i].diameter;
+    w_s[i] = coupling::terminal_speed(m, {dia, stones[i].density * sphere_volume(dia)});
+  }
+  coupling::FidelityInput in;
+  in.request = s.fluid.coupling;
+  in.depth = s.water.depth;
+  in.water_density = s.water.density;
+  in.gravity = s.gravity.norm();
+  const coupling::FidelityChoice c = coupling::choose_fidelity(in, stones, w_s);
+  if (c.recommended != "two_way") return d;
+  const std::string why =
+      fmt::format("the criterion's largest drift change {:.2f} is above its tolerance {:.2f}",
+                  c.max_drift_change, c.tolerance);
+  // Where two-way cannot run, auto falls back to one-way and says why. Two-way's other refusals
+  // are bad values the user typed (an explicit /fluid/cell_size too coarse for the box, bad
+  // /fluid keys): those stay errors, as with two_way requested.
+  if (!bounded(s.domain)) {
+    d.fallback = why +
+                 ", but the domain is unbounded (/domain without \"x\": [x0, x1], "
+                 "\"y\": [y0, y1]) and two-way needs it for its grid box";
+    return d;
+  }
+  const GridBox g = grid_box(s, stones);
+  if (s.fluid.cell_size <= 0.0 && too_few_cells(g)) {
+    d.fallback = fmt::format(
+        "{}, but the grid box ({:.3g} x {:.3g} x {:.3g} m) is less than 1.5 cells of {:.3g} m "
+        "(the auto cell size, 2 d50) along one side: too small for a grid",
+        why, g.length.x(), g.length.y(), g.length.z(), g.h);
+    return d;
+  }
+  return {true, "auto: " + why, ""};
+}
+
+bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stones) {
+  return decide_coupling(s, stones).two_way;
+}
+
+coupling::TwoWaySetup make_two_way_setup(const Scene& s,
+                                         const std::vector<coupling::StoneInit>& stones) {
+  coupling::TwoWaySetup tw;
+  tw.enabled = wants_two_way(s, stones);
+  if (!tw.enabled) return tw;
+  const coupling::Box2& dom = s.domain;
+  if (!bounded(dom))
+    throw InputError("/domain", "unbounded",
+                     "two-way coupling needs a bounded domain (\"x\": [x0, x1], \"y\": [y0, y1]) "
+                     "for its grid box");
+  const GridBox gb = grid_box(s, stones);
+  const double h = gb.h;
+  const Vec3 length = gb.length;
+  if (too_few_cells(gb))
+    throw InputError("/fluid/cell_size", std::to_string(h) + " m",
+                     "a cell size that gives at least 2 cells along x, y and the depth");
   fluid::FluidSpec& fs = tw.fluid;
-  fs.grid.origin = Vec3(dom.x0, dom.y0, z_low);
+  fs.grid.origin = gb.origin;
   fs.grid.length = length;
   fs.grid.cell_size = h;
   fs.density = s.water.density;

@@ -233,10 +233,17 @@ CampaignPlan campaign_plan(const Scene& s);
 /// The one-way model and run controls of the scene.
 coupling::OneWayModel make_one_way_model(const Scene& s);
 coupling::RunControls make_run_controls(const Scene& s);
-/// Whether the run is two-way coupled: "two_way" requested, or "auto" and the fidelity test
-/// (coupling/fidelity.hpp) finds that the stones released together stay a collective cloud
-/// (switched off in this version: models.cpp kAutoPicksTwoWay). Seam: a `recommended` coupling
-/// of the fidelity verdict replaces the cloud test here.
+/// What fluid.coupling resolves to for these stones. two_way: requested, or "auto" and the
+/// cloud/plume criterion (coupling/fidelity.hpp) finds that collective effects change a class's
+/// drift by more than its tolerance, and two-way can run (a bounded domain, a grid box of at
+/// least 1.5 auto cells along each side). fallback: auto wanted two-way but cannot, and why.
+struct CouplingDecision {
+  bool two_way = false;
+  std::string reason;    ///< two_way: "requested" or "auto: <the criterion's figures>"
+  std::string fallback;  ///< auto and one-way runs although the criterion asks for two-way
+};
+CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::StoneInit>& stones);
+/// decide_coupling(s, stones).two_way.
 bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stones);
 /// The grid and coupling of a two-way run (enabled = wants_two_way). Grid box: the stone domain
 /// (x, y) from the lowest bed point under it to the surface. Cell size "auto":
