@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common/error.hpp"
+#include "scene/scene.hpp"
 
 extern char** environ;
 
@@ -74,6 +75,24 @@ pid_t spawn(const std::filesystem::path& exe, const std::vector<std::string>& ar
 }
 
 }  // namespace
+
+std::string pin_auto_coupling(const std::filesystem::path& scene,
+                              const std::vector<std::string>& overrides,
+                              std::vector<EnsembleMember>& members, const char* command) {
+  const scene::Scene sc = scene::load_scene_file(scene, overrides);
+  if (sc.fluid.coupling != coupling::CouplingRequest::automatic) return "";
+  for (const auto& m : members)
+    for (const auto& s : m.sets)
+      if (s.rfind("fluid.coupling=", 0) == 0) return "";  // the members choose it themselves
+  for (auto& m : members) m.sets.push_back("fluid.coupling=one_way");
+  const scene::CouplingDecision d = scene::decide_coupling(sc, scene::make_stones(sc));
+  if (!d.two_way) return "";
+  return std::string(
+             "fluid.coupling auto: the members run one_way, the ensemble tier, although "
+             "the scene's criterion asks for two_way (") +
+         d.reason + "); `riprap run` on the scene gives the coupled result, `--set " +
+         "fluid.coupling=two_way` runs every member two-way (riprap " + command + ")";
+}
 
 std::vector<int> run_members(const EnsembleOptions& o, const std::vector<EnsembleMember>& members) {
   const std::filesystem::path exe = self_path();

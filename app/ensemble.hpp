@@ -17,6 +17,15 @@ struct EnsembleMember {
   std::vector<std::string> sets;  ///< --set overrides after the user's own
 };
 
+/// fluid.coupling "auto" in an ensemble (montecarlo, sweep): every member runs one_way, the
+/// cheaper tier (a 64-member two-way Monte Carlo is 64 two-way runs), pinned with a --set on each
+/// member. Returns the sentence the command prints and writes to its JSON: empty when the scene
+/// does not ask for auto or when its criterion finds one-way enough anyway (docs/two_way.md,
+/// "auto in plan, montecarlo, sweep and campaigns").
+std::string pin_auto_coupling(const std::filesystem::path& scene,
+                              const std::vector<std::string>& overrides,
+                              std::vector<EnsembleMember>& members, const char* command);
+
 struct EnsembleOptions {
   std::filesystem::path scene, out;
   std::vector<std::string> overrides;  ///< the user's --set, applied to every member first

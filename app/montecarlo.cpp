@@ -131,7 +131,9 @@ int montecarlo_command(const MonteCarloOptions& opt) {
   const scene::Scene sc = scene::load_scene_file(o.scene, o.overrides);
   const int n = opt.members > 0 ? opt.members : sc.uncertainty.members;
   if (n < 2) throw InputError("--members", std::to_string(n), "at least 2 members for a spread");
-  const std::vector<EnsembleMember> members = make_members(sc, n);
+  std::vector<EnsembleMember> members = make_members(sc, n);
+  const std::string tier = pin_auto_coupling(o.scene, o.overrides, members, "montecarlo");
+  if (!tier.empty() && !o.quiet) std::fprintf(stderr, "riprap: %s\n", tier.c_str());
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   if (o.emit == "slurm") {
     std::vector<std::string> gather{"montecarlo", std::filesystem::absolute(o.scene).string(),
@@ -261,6 +263,7 @@ int montecarlo_command(const MonteCarloOptions& opt) {
            {"seed", sc.seed},
            {"members", n},
            {"members_done", sums.size()},
+           {"coupling_tier", tier},
            {"uncertainty",
             {{"position_error", sc.uncertainty.position_error},
              {"heading_error_deg", sc.uncertainty.heading_error_deg},

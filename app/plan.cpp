@@ -454,6 +454,14 @@ int plan_command(const PlanOptions& o) {
     history.push_back(eval_json(e));
   }
   scene::Json planned = moved_scene(base, sc, p_plan);
+  // The search and its confirmation run one-way (simulate: no grid). Say so when the scene asks
+  // for two-way (requested, or auto and the cloud criterion).
+  std::string tier;
+  if (const auto d = scene::decide_coupling(sc, scene::make_stones(sc)); d.two_way)
+    tier =
+        "the search runs on the one-way tier (a prescribed current, no grid) although the "
+        "scene asks for two_way (" +
+        d.reason + "); `riprap run planned-scene.json` gives the coupled landing (docs/two_way.md)";
   planned["name"] = sc.name + "-planned";
   planned["description"] =
       by_share ? fmt::format(
@@ -488,11 +496,13 @@ int plan_command(const PlanOptions& o) {
        "Broyden (1965) on the resting mass centroid, J0 = I; fast tier contact.model "
        "none, confirmed and corrected at the scene's fidelity"},
       {"turbulence", turbulence_report},
+      {"coupling_tier", tier},
       {"history", history}};
   fs::create_directories(o.out);
   write_text_atomic(o.out / "planned-scene.json", planned.dump(2) + "\n");
   write_text_atomic(o.out / "plan.json", report.dump(2) + "\n");
   if (!o.quiet) {
+    if (!tier.empty()) std::printf("plan: %s\n", tier.c_str());
     std::printf(
         "plan: release at (%.3f, %.3f) m puts the resting mass centroid %.3f m from the "
         "target (%zu fast + %zu scene simulations, %.1f s)\n",

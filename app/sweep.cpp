@@ -115,6 +115,8 @@ int sweep_command(const SweepOptions& opt) {
     runs.push_back(m);
     values.push_back(v);
   }
+  const std::string tier = pin_auto_coupling(o.scene, o.overrides, runs, "sweep");
+  if (!tier.empty() && !o.quiet) std::fprintf(stderr, "riprap: %s\n", tier.c_str());
   const std::filesystem::path out = std::filesystem::absolute(o.out);
   if (o.emit == "slurm") {
     std::vector<std::string> gather{"sweep", std::filesystem::absolute(o.scene).string(), "--out",
@@ -195,6 +197,7 @@ int sweep_command(const SweepOptions& opt) {
            {"vary", opt.vary},
            {"first_axis", {{"key", axes[0].key}, {"values", axes[0].values}}},
            {"runs", rows},
+           {"coupling_tier", tier},
            {"trends", trends}};
   write_text_atomic(out / "sweep.json", agg.dump(2) + "\n");
   std::ostringstream html;
