@@ -34,13 +34,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> run_warnings(const coupling::OneWaySimulation& sim,
+std::vector<std::string> run_warnings(const coupling::RunView& run,
                                       const coupling::FidelityChoice& fid) {
   std::vector<std::string> w;
-  const auto pr = sim.progress();
+  const auto pr = run.progress();
   if (pr.exited > 0) {
     std::size_t rolled = 0;
-    for (const auto& tr : sim.tracks()) {
+    for (const auto& tr : run.tracks()) {
       rolled += tr.status == coupling::StoneStatus::exited && tr.reached_bed;
     }
     w.push_back(fmt::format(
@@ -55,7 +55,7 @@ std::vector<std::string> run_warnings(const coupling::OneWaySimulation& sim,
   }
   if (fid.cloud_effects_ignored)
     w.push_back("collective (cloud) settling not modelled: " + fid.reason);
-  if (!sim.contacts()) {
+  if (!run.contacts()) {
     w.push_back(
         "contact model \"none\": stones do not collide and the bed stops each stone at "
         "first contact, so rest time equals settling time and the deposit has no thickness");
@@ -97,15 +97,15 @@ std::unique_ptr<coupling::OneWaySimulation> make_simulation(
 
 coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
                                      const std::vector<coupling::StoneInit>& stones,
-                                     const coupling::OneWaySimulation& sim) {
+                                     const coupling::RunView& run) {
   coupling::FidelityInput in;
   in.request = sc.fluid.coupling;
   in.depth = sc.water.depth;
   in.water = sc.water.present;
   in.water_density = sc.water.density;
   in.gravity = sc.gravity.norm();
-  auto fid = coupling::choose_fidelity(in, stones, sim.terminal_speeds());
-  if (const coupling::TwoWayCoupler* tw = sim.two_way()) {
+  auto fid = coupling::choose_fidelity(in, stones, run.terminal_speeds());
+  if (const coupling::TwoWayCoupler* tw = run.two_way()) {
     const auto& g = tw->solver().grid();
     fid.coupling = "two_way";
     fid.reason = fmt::format(
@@ -120,7 +120,7 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
         fid.group_size, fid.fallout_height);
     fid.cloud_effects_ignored = false;
   }
-  if (sim.contacts()) {
+  if (run.contacts()) {
     const auto& dem = sc.contact.dem;
     fid.contacts = fmt::format(
         "hertz_mindlin between stones and with the bed (E = {:.3g} Pa, e = {:g}, mu = {:g}, "
@@ -130,7 +130,7 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
         sc.material.rolling_friction,
         sc.contact.automatic ? " (auto: the scene's stones can meet)" : "",
         dem.sleep.enabled ? ", stones at rest sleep until hit" : "",
-        sim.model().bed_layer ? ", every stone feels the uniform current above a rough-bed "
+        run.model().bed_layer ? ", every stone feels the uniform current above a rough-bed "
                                 "log-law wall layer (same depth mean)"
                               : "");
   } else if (sc.contact.automatic) {
@@ -147,11 +147,11 @@ struct ClassLanding {
   std::vector<std::size_t> n;
 };
 
-ClassLanding class_landing(const coupling::OneWaySimulation& sim) {
+ClassLanding class_landing(const coupling::RunView& run) {
   ClassLanding c;
-  const auto& p = sim.particles();
+  const auto& p = run.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const coupling::StoneTrack& tr = sim.tracks()[i];
+    const coupling::StoneTrack& tr = run.tracks()[i];
     if (!tr.reached_bed || !tr.entered) continue;
     const auto k = static_cast<std::size_t>(p.cls[i]);
     if (k >= c.n.size()) {
@@ -175,7 +175,7 @@ ClassLanding class_landing(const coupling::OneWaySimulation& sim) {
 /// fluid.coupling = one_way, run to its end; per class the shift of the mean landing point and
 /// of the mean settling time, two-way minus one-way (summary.json "landing_shift"). `sentence`
 /// gets the range for the fidelity line of the report.
-io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::OneWaySimulation& two,
+io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::RunView& two,
                               std::string& sentence) {
   scene::Scene one_sc = sc;
   one_sc.fluid.coupling = coupling::CouplingRequest::one_way;
@@ -183,7 +183,7 @@ io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::OneWaySimu
   const auto one = make_simulation(one_sc, stones);
   const double t0 = wall_seconds();
   while (!one->finished()) one->advance_frame();
-  const ClassLanding a = class_landing(two), b = class_landing(*one);
+  const ClassLanding a = class_landing(two), b = class_landing(one->view());
   io::OrderedJson classes = io::OrderedJson::array();
   double lo = 1e300, hi = -1e300, slo = 1e300, shi = -1e300;
   for (std::size_t k = 0; k < std::max(a.n.size(), b.n.size()); ++k) {
@@ -247,17 +247,17 @@ struct Segment {
 template <class TotalNow>
 void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
                    const TotalNow& total_now) {
-  facts.warnings = run_warnings(g.sim, g.fid);
+  facts.warnings = run_warnings(g.sim.view(), g.fid);
   io::OrderedJson shift;  // two-way: the landing shift per class against one-way
   if (g.sim.two_way()) {
     std::string sentence;
-    shift = landing_shift(g.sc, g.sim, sentence);
+    shift = landing_shift(g.sc, g.sim.view(), sentence);
     facts.fidelity.reason += sentence;
   }
   // The report shows only the simulation's wall time, known here; summary.json is written
   // once, last, with the output time that includes the report.
   const double t_out = wall_seconds();
-  io::OrderedJson summary = io::make_summary(g.sc, g.sim, facts);
+  io::OrderedJson summary = io::make_summary(g.sc, g.sim.view(), facts);
   if (!shift.is_null()) summary["landing_shift"] = std::move(shift);
   // A report that cannot be drawn must not cost the run: summary.json is still written, and
   // the run ends as failed with the reason (rebuild it later with `riprap report DIR`).
@@ -311,8 +311,9 @@ int execute(const Segment& g) {
     io::FlowFrameSource flows;
     if (sim.two_way()) flows = [&sim](std::size_t k) { return sim.flow_frame(k); };
     io::RunFileWriter files(
-        g.out, sc, sim, g.from ? io::RunFileWriter::Start::resume : io::RunFileWriter::Start::fresh,
-        flows, g.from ? &g.from->flow : nullptr);
+        g.out, sc, sim.view(),
+        g.from ? io::RunFileWriter::Start::resume : io::RunFileWriter::Start::fresh, flows,
+        g.from ? &g.from->flow : nullptr);
     for (const auto& f : files.missing_flow_files())
       std::fprintf(stderr,
                    "riprap: vtk/%s was not on disk and cannot be rebuilt (the checkpoint "
@@ -332,7 +333,7 @@ int execute(const Segment& g) {
       }
       if (checkpoints) {
         ScopedTimer timer(checkpoint_s);
-        checkpoints->log_frames(sim, flows);
+        checkpoints->log_frames(sim.view(), flows);
       }
       // Only between frames, after the frame files: the state saved does not depend on when
       // the clock asked for it, and every frame it lists is on disk.
@@ -341,7 +342,7 @@ int execute(const Segment& g) {
         files.sync_flow_files();
         io::WallTimes w = facts.wall;
         w.total = total_now();
-        const fs::path p = checkpoints->write(sc, sim, w, checkpoint_s, flows);
+        const fs::path p = checkpoints->write(sc, sim.view(), w, checkpoint_s, flows);
         io::OrderedJson info = started;
         info["checkpoint"] = (fs::path("checkpoint") / p.filename()).string();
         info["checkpoint_time"] = sim.time();
@@ -433,7 +434,7 @@ int run_command(const RunOptions& o) {
   // An earlier run's checkpoints must not be resumed into this run's files.
   fs::remove_all(o.out / "checkpoint");
   return execute(
-      {sc, *sim, fidelity_of(sc, stones, *sim), o.out, o.quiet, cadence, nullptr, t_start});
+      {sc, *sim, fidelity_of(sc, stones, sim->view()), o.out, o.quiet, cadence, nullptr, t_start});
 }
 
 int resume_command(const ResumeOptions& o) {
@@ -474,7 +475,8 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "riprap: resuming %s from %s at t = %.6g s (%zu frames)\n",
                  dir.string().c_str(), ck.file.filename().string().c_str(), sim->time(),
                  sim->frames().size());
-  return execute({sc, *sim, fidelity_of(sc, stones, *sim), dir, o.quiet, cadence, &ck, t_start});
+  return execute(
+      {sc, *sim, fidelity_of(sc, stones, sim->view()), dir, o.quiet, cadence, &ck, t_start});
 }
 
 int report_command(const std::vector<fs::path>& dirs, const fs::path& out, bool pdf) {

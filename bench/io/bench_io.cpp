@@ -63,7 +63,7 @@ WriteTiming time_writes(const fs::path& dir, scene::Scene sc, const coupling::On
   for (int r = 0; r < reps; ++r) {
     fs::remove_all(dir);
     const double t0 = wall_seconds(), c0 = cpu_seconds();
-    io::write_run_files(dir, sc, sim);
+    io::write_run_files(dir, sc, sim.view());
     c.push_back(cpu_seconds() - c0);
     t.push_back(wall_seconds() - t0);
     bytes = folder_bytes(dir);
@@ -89,11 +89,11 @@ CheckpointTiming time_checkpoints(const fs::path& dir, const scene::Scene& sc,
   {
     io::Checkpointer ck(dir, io::parse_checkpoint_every("1frame"));
     const double t0 = wall_seconds();
-    ck.write(sc, sim, {}, 0.0);  // first write: the whole frame log, then one state file
+    ck.write(sc, sim.view(), {}, 0.0);  // first write: the whole frame log, then one state file
     const double first = wall_seconds() - t0;
     for (int k = 0; k < std::max(reps, 3); ++k) {
       const double t1 = wall_seconds();
-      ck.write(sc, sim, {}, 0.0);  // later writes: no new frames, one state file
+      ck.write(sc, sim.view(), {}, 0.0);  // later writes: no new frames, one state file
       t.push_back(wall_seconds() - t1);
     }
     r.per_checkpoint_s = median(t);
@@ -126,7 +126,7 @@ WriteTiming time_streamed(const fs::path& dir, const scene::Scene& sc,
       wall += wall_seconds() - t0;
     };
     std::unique_ptr<io::RunFileWriter> w;
-    timed([&] { w = std::make_unique<io::RunFileWriter>(dir, sc, sim); });
+    timed([&] { w = std::make_unique<io::RunFileWriter>(dir, sc, sim.view()); });
     while (!sim.finished()) {
       sim.advance_frame();
       timed([&] { w->write_new_frames(); });
@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
       1e3 * ck.per_checkpoint_s, static_cast<double>(ck.state_bytes) / 1024.0, nf, 1e3 * ck.log_s,
       static_cast<double>(ck.log_bytes) / (1 << 20));
   if (pos.size() > 2) {
-    io::write_run_files(pos[2], sc, *sim);
+    io::write_run_files(pos[2], sc, sim->view());
     std::printf("files left in %s\n", pos[2].c_str());
   }
   std::printf(

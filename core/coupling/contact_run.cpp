@@ -27,35 +27,36 @@ double time_to_surface(double z0, double vz, double gz, double depth) {
 }  // namespace
 
 void OneWaySimulation::prepare_contacts(const ContactSetup& c) {
-  const std::size_t n = p_.size();
-  join_time_.resize(n);
-  join_x_.resize(n);
-  join_v_.resize(n);
-  rest_speed_.resize(n);
+  const std::size_t n = s_.particles.size();
+  s_.join_time.resize(n);
+  s_.join_x.resize(n);
+  s_.join_v.resize(n);
+  s_.rest_speed.resize(n);
   const Vec3 g = model_.gravity;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x0 = p_.x[i], v0 = p_.v[i];
+    const Vec3 x0 = s_.particles.x[i], v0 = s_.particles.v[i];
     double te = 0.0;
     if (model_.water.present && x0.z() >= model_.water.depth) {
       te = time_to_surface(x0.z(), v0.z(), g.z(), model_.water.depth);
     }
-    join_time_[i] = tracks_[i].release_time + te;
-    join_x_[i] = x0 + te * v0 + 0.5 * te * te * g;
-    join_v_[i] = v0 + te * g;
-    const double d = 2.0 * p_.radius[i];
-    rest_speed_[i] = 0.01 * (model_.water.present ? w_s_[i] : std::sqrt(g.norm() * d));
+    s_.join_time[i] = s_.tracks[i].release_time + te;
+    s_.join_x[i] = x0 + te * v0 + 0.5 * te * te * g;
+    s_.join_v[i] = v0 + te * g;
+    const double d = 2.0 * s_.particles.radius[i];
+    s_.rest_speed[i] =
+        0.01 * (model_.water.present ? s_.terminal_speed[i] : std::sqrt(g.norm() * d));
   }
   // Sleeping uses the rest speed of SPEC.md (1 % of the settling velocity) per stone.
   dem::DemSpec spec = c.spec;
-  spec.sleep.rest_speed = rest_speed_;
-  dem_model_ = dem::make_dem_model(spec, p_);
-  dem_state_.resize(p_);
-  dem_state_.t = 0.0;
+  spec.sleep.rest_speed = s_.rest_speed;
+  dem_model_ = dem::make_dem_model(spec, s_.particles);
+  s_.dem.resize(s_.particles);
+  s_.dem.t = 0.0;
 }
 
 bool OneWaySimulation::near_bed(std::size_t i) const {
-  return tracks_[i].status == StoneStatus::landed ||
-         (i < dem_state_.landing_time.size() && std::isfinite(dem_state_.landing_time[i]));
+  return s_.tracks[i].status == StoneStatus::landed ||
+         (i < s_.dem.landing_time.size() && std::isfinite(s_.dem.landing_time[i]));
 }
 
 // The stones' loads for the DEM: the one load equation (fluid_load.hpp) on the run's flow
@@ -67,11 +68,13 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
   // feels it at its height above the deposit under it, not above the original bed (the deposit
   // is the bed its wall layer grows on; dem::DemState::support_height).
   Vec3 xf = x;
-  if (i < dem_state_.support_height.size() && std::isfinite(dem_state_.support_height[i])) {
-    const double zs = model_.bed.height(x.x(), x.y()) + dem_state_.support_height[i];
+  if (i < s_.dem.support_height.size() && std::isfinite(s_.dem.support_height[i])) {
+    const double zs = model_.bed.height(x.x(), x.y()) + s_.dem.support_height[i];
     if (zs < x.z()) xf.z() = zs;
   }
-  return fluid_load(load_params_, 2.0 * p_.radius[i], p_.mass[i], flow_->sample(i, xf, t), v).load;
+  return fluid_load(load_params_, 2.0 * s_.particles.radius[i], s_.particles.mass[i],
+                    s_.flow->sample(i, xf, t), v)
+      .load;
 }
 
 void OneWaySimulation::advance_with_contacts(double t1) {
@@ -80,56 +83,57 @@ void OneWaySimulation::advance_with_contacts(double t1) {
     return stone_load(i, x, v, t);
   };
   const double eps = 1e-12 * std::max(1.0, t1);
-  double t = t_;
+  double t = s_.t;
   while (t < t1 - eps) {
     double t_next = t1;
     bool any_active = false;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      StoneTrack& tr = tracks_[i];
+    for (std::size_t i = 0; i < s_.particles.size(); ++i) {
+      StoneTrack& tr = s_.tracks[i];
       if (tr.status == StoneStatus::pending && tr.release_time <= t + eps) {
         tr.status = StoneStatus::moving;
-        tr.submerged = m.water.present && p_.x[i].z() < m.water.depth;
+        tr.submerged = m.water.present && s_.particles.x[i].z() < m.water.depth;
       }
-      const bool joined =
-          p_.active[i] != 0 || tr.status == StoneStatus::exited || tr.status == StoneStatus::landed;
-      if (!joined && tr.status == StoneStatus::moving && join_time_[i] <= t + eps) {
-        p_.x[i] = join_x_[i];
-        p_.v[i] = join_v_[i];
-        p_.active[i] = 1;
+      const bool joined = s_.particles.active[i] != 0 || tr.status == StoneStatus::exited ||
+                          tr.status == StoneStatus::landed;
+      if (!joined && tr.status == StoneStatus::moving && s_.join_time[i] <= t + eps) {
+        s_.particles.x[i] = s_.join_x[i];
+        s_.particles.v[i] = s_.join_v[i];
+        s_.particles.active[i] = 1;
         tr.submerged = m.water.present;
-        record_entry(tr, join_x_[i], join_v_[i], join_time_[i]);
+        record_entry(tr, s_.join_x[i], s_.join_v[i], s_.join_time[i]);
       } else if (!joined) {
-        t_next = std::min(t_next, std::max(join_time_[i], tr.release_time));
+        t_next = std::min(t_next, std::max(s_.join_time[i], tr.release_time));
         if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
           const double s = t - tr.release_time;
-          const Vec3 v0 = join_v_[i] - (join_time_[i] - tr.release_time) * m.gravity;
-          p_.x[i] = tr.release_point + s * v0 + 0.5 * s * s * m.gravity;
-          p_.v[i] = v0 + s * m.gravity;
+          const Vec3 v0 = s_.join_v[i] - (s_.join_time[i] - tr.release_time) * m.gravity;
+          s_.particles.x[i] = tr.release_point + s * v0 + 0.5 * s * s * m.gravity;
+          s_.particles.v[i] = v0 + s * m.gravity;
         }
       }
-      any_active |= p_.active[i] != 0;
+      any_active |= s_.particles.active[i] != 0;
     }
     if (any_active) {
-      for (std::size_t i = 0; i < p_.size(); ++i)
-        if (p_.active[i] != 0) flow_->begin_step(i, p_.x[i], p_.v[i], t);
-      add_outer_step(totals_, dem::advance(*dem_model_, dem_state_, p_, t_next - t, loads),
+      for (std::size_t i = 0; i < s_.particles.size(); ++i)
+        if (s_.particles.active[i] != 0)
+          s_.flow->begin_step(i, s_.particles.x[i], s_.particles.v[i], t);
+      add_outer_step(s_.totals, dem::advance(*dem_model_, s_.dem, s_.particles, t_next - t, loads),
                      t_next - t);
     } else {
-      dem_state_.t = t_next;
+      s_.dem.t = t_next;
     }
     t = t_next;
-    update_events(m.domain, p_, dem_state_, tracks_, rest_speed_, t);
+    update_events(m.domain, s_.particles, s_.dem, s_.tracks, s_.rest_speed, t);
   }
 }
 
 double OneWaySimulation::outer_step() const {
-  if (!two_way_) return controls_.outer_step;
-  const fluid::TimeSpec& ts = two_way_->solver().spec().time;
+  if (!s_.two_way) return controls_.outer_step;
+  const fluid::TimeSpec& ts = s_.two_way->solver().spec().time;
   return ts.fixed_dt > 0.0 ? ts.fixed_dt : ts.dt_max;
 }
 
 void OneWaySimulation::advance_outer(double t1) {
-  if (two_way_) {
+  if (s_.two_way) {
     advance_two_way(t1);
   } else {
     advance_with_contacts(t1);
@@ -139,29 +143,29 @@ void OneWaySimulation::advance_outer(double t1) {
 void OneWaySimulation::advance_frame_on_grid() {
   const double h = outer_step();
   const double eps = 1e-6 * h;
-  double t1 = frames_.back().time + controls_.frame_interval;
+  double t1 = s_.frames.back().time + controls_.frame_interval;
   if (!controls_.auto_end) t1 = std::min(t1, controls_.end_time);
   for (;;) {
     // Outer steps on the grid k h (k an integer: the same times whatever the frame interval),
     // and to the fixed end time.
-    const double k = std::floor(t_ / h + 1e-6) + 1.0;
+    const double k = std::floor(s_.t / h + 1e-6) + 1.0;
     double target = k * h;
     if (!controls_.auto_end && target > controls_.end_time - eps) target = controls_.end_time;
     if (target > t1 + eps) break;  // the frame falls inside the next outer step
     advance_outer(target);
-    t_ = target;
+    s_.t = target;
     if (controls_.auto_end && all_settled()) {
-      finished_ = true;  // rest is judged at every outer step; the last frame is recorded here
+      s_.finished = true;  // rest is judged at every outer step; the last frame is recorded here
       record_frame();
       return;
     }
-    if (!controls_.auto_end && t_ >= controls_.end_time - eps) {
-      finished_ = true;
+    if (!controls_.auto_end && s_.t >= controls_.end_time - eps) {
+      s_.finished = true;
       record_frame();
       return;
     }
-    if (controls_.auto_end && t_ > time_cap_) throw_time_cap();
-    if (t_ >= t1 - eps) {
+    if (controls_.auto_end && s_.t > s_.time_cap) throw_time_cap();
+    if (s_.t >= t1 - eps) {
       record_frame();
       return;
     }
@@ -170,25 +174,25 @@ void OneWaySimulation::advance_frame_on_grid() {
 }
 
 void OneWaySimulation::record_frame_ahead(double t_f) {
-  dem::Particles p = p_;
-  std::vector<StoneTrack> tracks = tracks_;
-  dem::DemState st = dem_state_;
-  const ContactTotals totals = totals_;
-  const double t = t_;
+  dem::Particles p = s_.particles;
+  std::vector<StoneTrack> tracks = s_.tracks;
+  dem::DemState st = s_.dem;
+  const ContactTotals totals = s_.totals;
+  const double t = s_.t;
   ArchiveWriter coupler;  // two-way: the grid solver and the exchange go back as well
-  if (two_way_) two_way_->save_state(coupler);
+  if (s_.two_way) s_.two_way->save_state(coupler);
   advance_outer(t_f);
-  t_ = t_f;
+  s_.t = t_f;
   record_frame();
-  if (two_way_) {
+  if (s_.two_way) {
     ArchiveReader r(coupler.bytes());
-    two_way_->restore_state(r);
+    s_.two_way->restore_state(r);
   }
-  p_ = std::move(p);
-  tracks_ = std::move(tracks);
-  dem_state_ = std::move(st);
-  totals_ = totals;
-  t_ = t;
+  s_.particles = std::move(p);
+  s_.tracks = std::move(tracks);
+  s_.dem = std::move(st);
+  s_.totals = totals;
+  s_.t = t;
 }
 
 }  // namespace riprap::coupling

@@ -21,6 +21,7 @@
 
 #include "coupling/flow_source.hpp"
 #include "coupling/one_way.hpp"
+#include "coupling/run_state.hpp"
 #include "coupling/two_way.hpp"
 #include "dem/dem_model.hpp"
 #include "dem/particles.hpp"
@@ -55,42 +56,6 @@ struct ContactSetup {
   dem::DemSpec spec;
 };
 
-/// State of every stone at one output time (index = stone index of particles()).
-struct Frame {
-  double time = 0.0;
-  std::vector<Vec3> x, v, omega;
-  std::vector<Vec3> fluid_force;    ///< drag + buoyancy + pressure/added-mass terms [N]
-  std::vector<Vec3> contact_force;  ///< bed and stone contacts [N]
-  std::vector<StoneStatus> status;
-};
-inline constexpr std::uint32_t kFrameLayout = 1;  ///< checkpoint layout of Frame
-void save(ArchiveWriter& ar, const Frame& f);
-void restore(ArchiveReader& ar, Frame& f);
-
-struct Progress {
-  double time = 0.0, expected_end = 0.0;
-  std::size_t landed = 0, exited = 0, total = 0;
-};
-
-/// What the contact stepping did over the run (zero without contacts).
-struct ContactTotals {
-  std::int64_t contact_substeps = 0, free_substeps = 0, particle_steps = 0;
-  double dt_min = 0.0, dt_max = 0.0;  ///< DEM substeps used [s]
-  std::size_t max_contacts = 0;
-  int fallbacks = 0;
-  std::int64_t outer_steps = 0;                   ///< dem::advance calls (frames, join events)
-  double outer_dt_min = 0.0, outer_dt_max = 0.0;  ///< their lengths [s]
-  std::int64_t contact_particle_steps = 0;        ///< stone-steps taken at the contact step
-  std::size_t max_contact_mode = 0;               ///< most stones in contact mode in one call
-  std::size_t sleeps = 0, wakes = 0;              ///< stones that fell asleep / were woken
-  std::size_t max_sleeping = 0, sleeping_at_end = 0;
-};
-void save(ArchiveWriter& ar, const ContactTotals& c);
-void restore(ArchiveReader& ar, ContactTotals& c);
-/// Adds one outer step of length dt (one dem::advance call, or the DEM sub-steps of one two-way
-/// outer step) with its statistics to the run's totals; the one sum of both DEM paths.
-void add_outer_step(ContactTotals& c, const dem::AdvanceStats& st, double dt);
-
 class OneWaySimulation {
  public:
   /// two_way.enabled: the grid fluid and the stones in one coupled loop (two_way.hpp); it runs
@@ -103,46 +68,46 @@ class OneWaySimulation {
   /// run (save_state).
   void add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation);
   /// The flow the one-way paths sample (the prescribed current and any perturbations).
-  const FlowSource& flow() const { return *flow_; }
+  const FlowSource& flow() const { return *s_.flow; }
 
-  bool finished() const { return finished_; }
+  bool finished() const { return s_.finished; }
   /// Advances to the next frame time (or to the end), records the frame.
   void advance_frame();
-  Progress progress() const;
 
-  double time() const { return t_; }
-  std::int64_t steps() const;
+  /// The read-only view of this run for writers and reports (run_state.hpp); it follows the run
+  /// and is valid while the simulation lives.
+  RunView view() const { return RunView(model_, s_, dem_model_ ? &*dem_model_ : nullptr); }
+  Progress progress() const { return view().progress(); }
+  double time() const { return s_.t; }
+  std::int64_t steps() const { return view().steps(); }
   bool contacts() const { return dem_model_.has_value(); }
   /// Contacts with sleeping of resting stones (dem/advance.hpp, "Sleeping").
-  bool contact_sleep() const { return contacts() && dem_model_->sleep.enabled; }
+  bool contact_sleep() const { return view().contact_sleep(); }
   /// Stones crushed between two bodies so far (docs/dem.md, "Crushed stones").
-  std::size_t crushed_stones() const {
-    return static_cast<std::size_t>(
-        std::count(dem_state_.crushed.begin(), dem_state_.crushed.end(), std::uint8_t{1}));
-  }
-  const ContactTotals& contact_totals() const { return totals_; }
+  std::size_t crushed_stones() const { return view().crushed_stones(); }
+  const ContactTotals& contact_totals() const { return s_.totals; }
   /// Guard for "auto" runs: if stones are still moving at this time the run stops with an error.
-  double time_cap() const { return time_cap_; }
+  double time_cap() const { return s_.time_cap; }
   const OneWayModel& model() const { return model_; }
-  const dem::Particles& particles() const { return p_; }
-  const std::vector<StoneTrack>& tracks() const { return tracks_; }
-  const std::vector<Frame>& frames() const { return frames_; }
+  const dem::Particles& particles() const { return s_.particles; }
+  const std::vector<StoneTrack>& tracks() const { return s_.tracks; }
+  const std::vector<Frame>& frames() const { return s_.frames; }
   /// Two-way coupling: the coupler (grid solver, totals); null otherwise.
-  const TwoWayCoupler* two_way() const { return two_way_.get(); }
+  const TwoWayCoupler* two_way() const { return s_.two_way.get(); }
   /// Two-way: the grid flow at the time of frames()[k], while the run holds it (flow snapshots
   /// are streamed: each is held until release_flow_frames() passes it, the latest always);
   /// null otherwise.
-  const fluid::FlowSnapshot* flow_frame(std::size_t k) const;
+  const fluid::FlowSnapshot* flow_frame(std::size_t k) const { return view().flow_frame(k); }
   /// Two-way: the files (and a checkpoint's frame log) have taken the snapshots of the frames
   /// before k; the run drops them, except the latest. No-op for one-way runs.
   void release_flow_frames(std::size_t k);
   /// Still-water terminal speed of each stone under the model's drag law [m/s].
-  const std::vector<double>& terminal_speeds() const { return w_s_; }
+  const std::vector<double>& terminal_speeds() const { return s_.terminal_speed; }
 
   /// Checkpoint of the whole mutable run state except the recorded frames (which a checkpoint
   /// keeps in its append-only frame log): particles, tracks, clocks, DEM state with contact
   /// histories and neighbour list, step statistics. Taken between advance_frame() calls.
-  void save_state(ArchiveWriter& ar) const;
+  void save_state(ArchiveWriter& ar) const { view().save_state(ar); }
   /// Restores a save_state() of a simulation built from the same scene, with the frames it had
   /// recorded; continuing from here is bit-identical to never having stopped. Throws
   /// CheckpointError if the checkpoint does not fit this simulation. A two-way run holds no flow
@@ -176,23 +141,10 @@ class OneWaySimulation {
   bool all_settled() const;
 
   OneWayModel model_;
-  LoadParams load_params_;            ///< the load equation's parameters (fluid_load.hpp)
-  std::shared_ptr<FlowSource> flow_;  ///< what the stones feel (one-way paths)
+  LoadParams load_params_;  ///< the load equation's parameters (fluid_load.hpp)
   RunControls controls_;
-  dem::Particles p_;
-  std::vector<StoneTrack> tracks_;
-  std::vector<double> w_s_;
-  std::vector<Frame> frames_;
-  double t_ = 0.0, expected_end_ = 0.0, time_cap_ = 0.0;
-  bool finished_ = false;
-  // Contacts only:
-  std::optional<dem::DemModel> dem_model_;
-  dem::DemState dem_state_;
-  std::vector<double> join_time_;  ///< when each stone joins the DEM (release or water entry)
-  std::vector<Vec3> join_x_, join_v_;
-  std::vector<double> rest_speed_;  ///< below this a landed stone counts as at rest [m/s]
-  ContactTotals totals_;
-  std::shared_ptr<TwoWayCoupler> two_way_;  ///< two-way coupling only
+  std::optional<dem::DemModel> dem_model_;  ///< contacts and two-way only
+  RunState s_;                              ///< everything the run changes (run_state.hpp)
 };
 
 }  // namespace riprap::coupling

@@ -5,27 +5,23 @@
 
 namespace riprap::coupling {
 
-const fluid::FlowSnapshot* OneWaySimulation::flow_frame(std::size_t k) const {
-  return two_way_ ? two_way_->flow_frame(k) : nullptr;
-}
-
 void OneWaySimulation::release_flow_frames(std::size_t k) {
-  if (two_way_) two_way_->release_flow_frames(k);
+  if (s_.two_way) s_.two_way->release_flow_frames(k);
 }
 
 void OneWaySimulation::advance_two_way(double t1) {
   CoupledRun run;
   run.model = &model_;
-  run.p = &p_;
-  run.tracks = &tracks_;
+  run.p = &s_.particles;
+  run.tracks = &s_.tracks;
   run.dem = &*dem_model_;
-  run.st = &dem_state_;
-  run.join_time = &join_time_;
-  run.join_x = &join_x_;
-  run.join_v = &join_v_;
-  run.rest_speed = &rest_speed_;
-  const double dt = t1 - t_;
-  add_outer_step(totals_, two_way_->advance(run, t1), dt);
+  run.st = &s_.dem;
+  run.join_time = &s_.join_time;
+  run.join_x = &s_.join_x;
+  run.join_v = &s_.join_v;
+  run.rest_speed = &s_.rest_speed;
+  const double dt = t1 - s_.t;
+  add_outer_step(s_.totals, s_.two_way->advance(run, t1), dt);
 }
 
 }  // namespace riprap::coupling

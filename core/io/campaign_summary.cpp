@@ -51,17 +51,17 @@ OJ layer_json(const analysis::Placement& p, const analysis::PlacementSpec& spec)
 
 }  // namespace
 
-OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+OJ campaign_json(const scene::Scene& sc, const coupling::RunView& view) {
   const scene::CampaignPlan plan = scene::campaign_plan(sc);
-  const auto& p = sim.particles();
-  const auto& frames = sim.frames();
+  const auto& p = view.particles();
+  const auto& frames = view.frames();
   const analysis::PlacementSpec spec = placement_spec(sc);
   const bool design = spec.area.size() >= 3;
   // Rest speed of SPEC.md: 1 % of the still-water settling speed (dry: of sqrt(g d)).
   const auto rest_speed = [&](std::size_t i) {
-    return 0.01 * (sim.model().water.present
-                       ? sim.terminal_speeds()[i]
-                       : std::sqrt(sim.model().gravity.norm() * 2.0 * p.radius[i]));
+    return 0.01 * (view.model().water.present
+                       ? view.terminal_speeds()[i]
+                       : std::sqrt(view.model().gravity.norm() * 2.0 * p.radius[i]));
   };
   double rock_mass = 0.0, rock_volume = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -81,10 +81,10 @@ OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) 
     const bool final_throw = k + 1 == plan.throws.size();
     State st;
     if (final_throw) {
-      st.time = sim.time();
+      st.time = view.time();
       st.x = &p.x;
       st.v = &p.v;
-      for (const auto& tr : sim.tracks()) st.status.push_back(tr.status);
+      for (const auto& tr : view.tracks()) st.status.push_back(tr.status);
     } else {
       const double t_next = plan.throws[k + 1].open_time;
       std::size_t f = 0;
@@ -161,7 +161,7 @@ OJ campaign_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) 
   out["first_throw_span"] = plan.interval_auto ? OJ(plan.first_throw_span) : OJ(nullptr);
   double placed = 0.0, inside = 0.0, outside_x = 0.0, outside_y = 0.0, outside_m = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (sim.tracks()[i].status != coupling::StoneStatus::landed) continue;
+    if (view.tracks()[i].status != coupling::StoneStatus::landed) continue;
     placed += p.mass[i];
     if (!design) continue;
     if (analysis::inside(spec.area, p.x[i].x(), p.x[i].y())) {

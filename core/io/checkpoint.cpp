@@ -260,8 +260,8 @@ bool Checkpointer::due(std::size_t frames) const {
   return cadence_.wall_seconds >= 0.0 && wall_seconds() - last_wall_ >= cadence_.wall_seconds;
 }
 
-void Checkpointer::log_frames(const coupling::OneWaySimulation& sim, const FlowFrameSource& flow) {
-  const std::vector<coupling::Frame>& frames = sim.frames();
+void Checkpointer::log_frames(const coupling::RunView& view, const FlowFrameSource& flow) {
+  const std::vector<coupling::Frame>& frames = view.frames();
   if (logged_frames_ >= frames.size()) return;
   if (has_flow_ >= 0 && has_flow_ != int(bool(flow)))
     throw std::logic_error("Checkpointer: flow planes given for some frames only");
@@ -284,10 +284,10 @@ void Checkpointer::log_frames(const coupling::OneWaySimulation& sim, const FlowF
   logged_frames_ = frames.size();
 }
 
-fs::path Checkpointer::write(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
+fs::path Checkpointer::write(const scene::Scene& scene, const coupling::RunView& view,
                              const WallTimes& wall, double checkpoint_wall,
                              const FlowFrameSource& flow) {
-  log_frames(sim, flow);
+  log_frames(view, flow);
   const fs::path log = folder_ / kLogName;
   if (::fdatasync(log_fd_) != 0) throw std::runtime_error(sys_error("cannot fsync", log));
   ++sequence_;
@@ -302,12 +302,12 @@ fs::path Checkpointer::write(const scene::Scene& scene, const coupling::OneWaySi
   ar.put(wall.simulation);
   ar.put(wall.output);
   ar.put(checkpoint_wall);
-  ar.put(static_cast<std::uint64_t>(sim.frames().size()));
+  ar.put(static_cast<std::uint64_t>(view.frames().size()));
   ar.put(log_bytes_);
   ar.put(log_crc_);
   ar.put(static_cast<std::uint8_t>(has_flow_ == 1));
   ArchiveWriter state;
-  sim.save_state(state);
+  view.save_state(state);
   ar.put(state.bytes());
   const auto length = static_cast<std::uint64_t>(ar.bytes().size());
   const std::uint32_t crc = crc32(ar.bytes().data(), ar.bytes().size());
@@ -335,7 +335,7 @@ fs::path Checkpointer::write(const scene::Scene& scene, const coupling::OneWaySi
   for (const auto& [seq, path] : list_checkpoints(folder_))
     if (seq + 1 < sequence_) fs::remove(path);
   last_wall_ = wall_seconds();
-  last_frames_ = sim.frames().size();
+  last_frames_ = view.frames().size();
   return final_path;
 }
 

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "fluid/flow_snapshot.hpp"
 #include "io/flow_files.hpp"
 #include "io/summary.hpp"
@@ -56,7 +56,7 @@ struct LoadedCheckpoint {
   std::vector<coupling::Frame> frames;  ///< every frame recorded up to the checkpoint
   bool has_flow = false;                ///< the run logged its flow planes with each frame
   std::vector<FlowFramePlanes> flow;    ///< then one per frame, else empty
-  std::string state;                    ///< OneWaySimulation::save_state() bytes
+  std::string state;                    ///< coupling::RunView::save_state() bytes
   std::vector<std::string> rejected;    ///< newer checkpoints that could not be used, and why
 };
 
@@ -85,11 +85,11 @@ class Checkpointer {
   /// Appends the frames recorded since the last call to the frame log (not synced), with the
   /// planes of their flow snapshots (two-way runs: flow, every call of one run passes it or
   /// none does); call after every frame, while the snapshots are held.
-  void log_frames(const coupling::OneWaySimulation& sim, const FlowFrameSource& flow = {});
+  void log_frames(const coupling::RunView& view, const FlowFrameSource& flow = {});
   /// Writes one (the frame log first, logging any frames not yet logged, synced; then the state
   /// file); returns its path. wall: the times so far (all segments), checkpoint_wall: of which
   /// checkpoints.
-  std::filesystem::path write(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
+  std::filesystem::path write(const scene::Scene& scene, const coupling::RunView& view,
                               const WallTimes& wall, double checkpoint_wall,
                               const FlowFrameSource& flow = {});
   /// The run finished: removes DIR/checkpoint.

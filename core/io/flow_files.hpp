@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "common/archive.hpp"
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "fluid/flow_snapshot.hpp"
 
 namespace riprap::io {
@@ -65,7 +65,7 @@ void save(ArchiveWriter& ar, const FlowFramePlanes& p);
 void restore(ArchiveReader& ar, FlowFramePlanes& p);
 
 /// The grid-flow snapshot of stone frame k while the run holds it, null if it does not (a
-/// two-way run streams them: OneWaySimulation::flow_frame).
+/// two-way run streams them: coupling::RunView::flow_frame).
 using FlowFrameSource = std::function<const fluid::FlowSnapshot*(std::size_t k)>;
 
 /// Where the report's side view cuts the flow at this frame: the mean y of the stones in flight,

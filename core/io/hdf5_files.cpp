@@ -43,9 +43,9 @@ void vec3_dataset(hid_t loc, const char* name, const std::vector<Vec3>& v, const
   dataset(loc, name, H5T_NATIVE_DOUBLE, {v.size(), 3}, flat, units);
 }
 
-void write_stones(hid_t file, const coupling::OneWaySimulation& sim) {
-  const dem::Particles& p = sim.particles();
-  const auto& tr = sim.tracks();
+void write_stones(hid_t file, const coupling::RunView& view) {
+  const dem::Particles& p = view.particles();
+  const auto& tr = view.tracks();
   const std::size_t n = p.size();
   Id g(H5Gcreate2(file, "stones", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
        "create /stones");
@@ -94,18 +94,18 @@ void write_stones(hid_t file, const coupling::OneWaySimulation& sim) {
   vec3_dataset(g, "exit_point", exit_x, "m");
 }
 
-void write_run(hid_t file, const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+void write_run(hid_t file, const scene::Scene& sc, const coupling::RunView& view) {
   Id g(H5Gcreate2(file, "run", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create /run");
   attr_string(g, "version", RIPRAP_VERSION);
-  attr_scalar<std::int64_t>(g, "steps", H5T_NATIVE_INT64, sim.steps());
-  attr_scalar<double>(g, "simulated_time", H5T_NATIVE_DOUBLE, sim.time());
+  attr_scalar<std::int64_t>(g, "steps", H5T_NATIVE_INT64, view.steps());
+  attr_scalar<double>(g, "simulated_time", H5T_NATIVE_DOUBLE, view.time());
   attr_scalar<std::int64_t>(g, "frames", H5T_NATIVE_INT64,
-                            static_cast<std::int64_t>(sim.frames().size()));
+                            static_cast<std::int64_t>(view.frames().size()));
   attr_scalar<std::int64_t>(g, "stones", H5T_NATIVE_INT64,
-                            static_cast<std::int64_t>(sim.particles().size()));
+                            static_cast<std::int64_t>(view.particles().size()));
   attr_scalar<double>(g, "frame_interval", H5T_NATIVE_DOUBLE, 1.0 / sc.output.frames_per_second);
   attr_string(g, "end", sc.time.auto_end ? "auto" : "fixed");
-  attr_string(g, "finished", sim.finished() ? "yes" : "no");
+  attr_string(g, "finished", view.finished() ? "yes" : "no");
 }
 
 }  // namespace
@@ -245,36 +245,35 @@ std::size_t ResultsFile::frames_per_chunk() const {
   return impl_->history.frames_per_chunk();
 }
 
-void ResultsFile::finish(const scene::Scene& sc, const coupling::OneWaySimulation& sim,
+void ResultsFile::finish(const scene::Scene& sc, const coupling::RunView& view,
                          const fluid::FlowSnapshot* last_flow) {
   if (!impl_) throw std::logic_error("ResultsFile::finish called twice");
-  if (impl_->history.frames() != sim.frames().size())
+  if (impl_->history.frames() != view.frames().size())
     throw std::logic_error("ResultsFile::finish: " + std::to_string(impl_->history.frames()) +
-                           " frames appended, the run has " + std::to_string(sim.frames().size()));
+                           " frames appended, the run has " + std::to_string(view.frames().size()));
   if (impl_->flow) {
     if (last_flow == nullptr)
       throw std::logic_error("ResultsFile::finish: the file has /flow but no last snapshot");
     impl_->flow->write_last(*last_flow);
     impl_->flow.reset();
   }
-  write_run(impl_->file, sc, sim);
-  write_stones(impl_->file, sim);
+  write_run(impl_->file, sc, view);
+  write_stones(impl_->file, view);
   check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "flush " + impl_->tmp.string());
   const fs::path tmp = impl_->tmp, path = impl_->path;
   impl_.reset();
   fs::rename(tmp, path);
 }
 
-void write_results_h5(const fs::path& path, const scene::Scene& sc,
-                      const coupling::OneWaySimulation& sim,
+void write_results_h5(const fs::path& path, const scene::Scene& sc, const coupling::RunView& view,
                       const std::vector<fluid::FlowSnapshot>& flows) {
-  ResultsFile f(path, sc, sim.particles().size());
+  ResultsFile f(path, sc, view.particles().size());
   std::vector<FlowFramePlanes> planes;
   planes.reserve(flows.size());
-  for (std::size_t k = 0; k < flows.size() && k < sim.frames().size(); ++k)
-    planes.push_back(flow_frame_planes(sim.frames()[k], flows[k]));
-  f.append(sim.frames(), planes);
-  f.finish(sc, sim, flows.empty() ? nullptr : &flows.back());
+  for (std::size_t k = 0; k < flows.size() && k < view.frames().size(); ++k)
+    planes.push_back(flow_frame_planes(view.frames()[k], flows[k]));
+  f.append(view.frames(), planes);
+  f.finish(sc, view, flows.empty() ? nullptr : &flows.back());
 }
 
 }  // namespace riprap::io

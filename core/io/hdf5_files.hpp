@@ -20,7 +20,7 @@
 #include <span>
 #include <string>
 
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "dem/particles.hpp"
 #include "fluid/flow_snapshot.hpp"
 #include "io/flow_files.hpp"
@@ -32,9 +32,9 @@ namespace riprap::io {
 inline constexpr int kResultsLayoutVersion = 1;
 
 /// Writes results.h5-style output of a finished (or stopped) run to path; flows: one snapshot
-/// per frame of sim (two-way), or none.
+/// per frame of the run (two-way), or none.
 void write_results_h5(const std::filesystem::path& path, const scene::Scene& scene,
-                      const coupling::OneWaySimulation& sim,
+                      const coupling::RunView& view,
                       const std::vector<fluid::FlowSnapshot>& flows = {});
 
 /// The /history group of an open file: datasets created empty (frame axis unlimited) and grown by
@@ -79,7 +79,7 @@ class ResultsFile {
   /// Writes /run and /stones from the finished run (whose frames must all have been appended),
   /// and /flow/last from last_flow when the file has /flow (then it is required), closes the
   /// file and renames it.
-  void finish(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
+  void finish(const scene::Scene& scene, const coupling::RunView& view,
               const fluid::FlowSnapshot* last_flow = nullptr);
 
  private:

@@ -17,7 +17,7 @@
 #include <memory>
 #include <span>
 
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "fluid/flow_snapshot.hpp"
 #include "io/flow_files.hpp"
 

@@ -56,10 +56,10 @@ void remove_after_checkpoint(const fs::path& dir, std::size_t keep) {
 }  // namespace
 
 RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
-                             const coupling::OneWaySimulation& sim, Start start,
-                             FlowFrameSource flow, const std::vector<FlowFramePlanes>* restored)
-    : dir_(dir), scene_(scene), sim_(sim), flow_(std::move(flow)) {
-  const auto& frames = sim_.frames();
+                             const coupling::RunView& view, Start start, FlowFrameSource flow,
+                             const std::vector<FlowFramePlanes>* restored)
+    : dir_(dir), scene_(scene), view_(view), flow_(std::move(flow)) {
+  const auto& frames = view_.frames();
   if (start == Start::resume && flow_ && (restored == nullptr || restored->size() != frames.size()))
     throw std::logic_error("RunFileWriter: a resumed two-way run needs the planes of its " +
                            std::to_string(frames.size()) + " restored frames");
@@ -71,7 +71,7 @@ RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
   }
   if (scene_.output.vtk) fs::create_directories(dir_ / "vtk");
   if (scene_.output.hdf5)
-    h5_ = std::make_unique<ResultsFile>(dir_ / "results.h5", scene_, sim_.particles().size());
+    h5_ = std::make_unique<ResultsFile>(dir_ / "results.h5", scene_, view_.particles().size());
   if (start == Start::resume) {
     // The frames up to the checkpoint were on disk before it was taken (each under its final
     // name only when complete; the stone frames not fsync'ed: after a power loss one may be
@@ -81,7 +81,7 @@ RunFileWriter::RunFileWriter(const fs::path& dir, const scene::Scene& scene,
       const std::string name = stones_frame_name(k);
       std::error_code ec;
       if (fs::file_size(dir_ / "vtk" / name, ec) == 0 || ec)
-        write_stones_vtp(dir_ / "vtk" / name, sim_.particles(), frames[k]);
+        write_stones_vtp(dir_ / "vtk" / name, view_.particles(), frames[k]);
       pvd_.push_back({frames[k].time, name});
       if (flow_) {
         const std::string fname = flow_frame_name(k);
@@ -104,7 +104,7 @@ const fluid::FlowSnapshot& RunFileWriter::flow(std::size_t k) const {
   const fluid::FlowSnapshot* s = flow_(k);
   if (s == nullptr)
     throw std::logic_error("RunFileWriter: no flow snapshot for frame " + std::to_string(k) +
-                           " of " + std::to_string(sim_.frames().size()) +
+                           " of " + std::to_string(view_.frames().size()) +
                            " (a two-way run records one per frame and holds it until written)");
   return *s;
 }
@@ -112,12 +112,12 @@ const fluid::FlowSnapshot& RunFileWriter::flow(std::size_t k) const {
 RunFileWriter::~RunFileWriter() = default;
 
 void RunFileWriter::write_new_frames() {
-  const auto& frames = sim_.frames();
+  const auto& frames = view_.frames();
   if (frames.size() <= written_) return;
   for (std::size_t k = written_; k < frames.size(); ++k) {
     if (scene_.output.vtk) {
       const std::string name = stones_frame_name(k);
-      write_stones_vtp(dir_ / "vtk" / name, sim_.particles(), frames[k]);
+      write_stones_vtp(dir_ / "vtk" / name, view_.particles(), frames[k]);
       pvd_.push_back({frames[k].time, name});
     }
     if (!flow_) continue;
@@ -170,7 +170,7 @@ std::vector<fs::path> RunFileWriter::finish() {
   std::vector<fs::path> written;
   if (scene_.output.vtk) {
     const fs::path vtk = dir_ / "vtk";
-    write_bed_vtp(vtk / "bed.vtp", sim_.model().domain, sim_.model().bed);
+    write_bed_vtp(vtk / "bed.vtp", view_.model().domain, view_.model().bed);
     write_pvd(vtk / "stones.pvd", pvd_);
     written.push_back(vtk / "stones.pvd");
     written.push_back(vtk / "bed.vtp");
@@ -180,11 +180,11 @@ std::vector<fs::path> RunFileWriter::finish() {
     }
   }
   if (h5_) {
-    const std::size_t from = h5_->frames(), nf = sim_.frames().size();
-    h5_->append(std::span(sim_.frames()).subspan(from), std::span<const FlowFramePlanes>(planes_));
+    const std::size_t from = h5_->frames(), nf = view_.frames().size();
+    h5_->append(std::span(view_.frames()).subspan(from), std::span<const FlowFramePlanes>(planes_));
     planes_.clear();
     const bool has_flow = flow_ && nf > 0;
-    h5_->finish(scene_, sim_, has_flow ? &flow(nf - 1) : nullptr);
+    h5_->finish(scene_, view_, has_flow ? &flow(nf - 1) : nullptr);
     h5_.reset();
     written.push_back(dir_ / "results.h5");
   }
@@ -192,9 +192,8 @@ std::vector<fs::path> RunFileWriter::finish() {
 }
 
 std::vector<fs::path> write_run_files(const fs::path& dir, const scene::Scene& scene,
-                                      const coupling::OneWaySimulation& sim,
-                                      const FlowFrameSource& flow) {
-  RunFileWriter w(dir, scene, sim, RunFileWriter::Start::fresh, flow);
+                                      const coupling::RunView& view, const FlowFrameSource& flow) {
+  RunFileWriter w(dir, scene, view, RunFileWriter::Start::fresh, flow);
   return w.finish();
 }
 

@@ -6,17 +6,17 @@
 // A two-way run passes where its grid-flow snapshots are (io::FlowFrameSource, one per recorded
 // stone frame, same index and time); the writer reads each once, when its frame is new (the .vti
 // and the planes of results.h5), so the run can drop it afterwards
-// (OneWaySimulation::release_flow_frames): flow output is streamed, never held for the whole
+// (the simulation's release_flow_frames): flow output is streamed, never held for the whole
 // run. Only the latest snapshot is read again, at finish() (/flow/last).
 // Each file is written under a temporary name and renamed; the .pvd and results.h5 are completed
 // last, so a collection never lists a frame that is not on disk and a results.h5 under its final
-// name is always complete. Reads the simulation, never changes it.
+// name is always complete. Reads the run through its view (coupling::RunView), never changes it.
 #include <filesystem>
 #include <memory>
 #include <span>
 #include <vector>
 
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "fluid/flow_snapshot.hpp"
 #include "io/flow_files.hpp"
 #include "io/hdf5_files.hpp"
@@ -30,7 +30,7 @@ namespace riprap::io {
 /// failure. Same files as RunFileWriter fed after the run.
 std::vector<std::filesystem::path> write_run_files(const std::filesystem::path& dir,
                                                    const scene::Scene& scene,
-                                                   const coupling::OneWaySimulation& sim,
+                                                   const coupling::RunView& view,
                                                    const FlowFrameSource& flow = {});
 
 /// The same files written while the run goes, for long runs: construct before the loop, call
@@ -41,9 +41,10 @@ class RunFileWriter {
  public:
   /// Whether the writer starts a run's files or continues them after a resume.
   enum class Start { fresh, resume };
-  /// sim must outlive the writer; its frames are read, never changed. fresh: clears what an
-  /// earlier run wrote into dir. resume (sim restored from a checkpoint with its frames): keeps
-  /// the frame files on disk up to the frames sim has (rewriting any that are missing), removes
+  /// The simulation that `view` looks at must outlive the writer; its frames are read as the run
+  /// records them, never changed. fresh: clears what an earlier run wrote into dir. resume (the
+  /// run restored from a checkpoint with its frames): keeps the frame files on disk up to the
+  /// frames it has (rewriting any that are missing), removes
   /// later ones and the temporaries of the interrupted run, and rebuilds results.h5 from the
   /// restored frames, so the finished files are those of an uninterrupted run.
   /// flow (two-way runs): the grid-flow snapshot of each frame, read when the frame is new. On
@@ -52,7 +53,7 @@ class RunFileWriter {
   /// and fsync'ed by sync_flow_files(), before the checkpoint was taken); one missing or empty
   /// cannot be rebuilt: it is left out of flow.pvd and listed in missing_flow_files().
   RunFileWriter(const std::filesystem::path& dir, const scene::Scene& scene,
-                const coupling::OneWaySimulation& sim, Start start = Start::fresh,
+                const coupling::RunView& view, Start start = Start::fresh,
                 FlowFrameSource flow = {}, const std::vector<FlowFramePlanes>* restored = nullptr);
   ~RunFileWriter();
   RunFileWriter(const RunFileWriter&) = delete;
@@ -77,7 +78,7 @@ class RunFileWriter {
 
   std::filesystem::path dir_;
   const scene::Scene& scene_;
-  const coupling::OneWaySimulation& sim_;
+  const coupling::RunView view_;
   FlowFrameSource flow_;
   std::vector<FlowFramePlanes> planes_;  ///< of frames not yet in results.h5 (from h5_->frames())
   std::vector<std::filesystem::path> unsynced_;  ///< flow files not yet fsync'ed

@@ -47,9 +47,9 @@ struct ClassAcc {
   Stats drift_x, drift, settling, rest;
 };
 
-OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, ClassAcc& acc) {
-  const auto& p = sim.particles();
-  const auto& tr = sim.tracks()[i];
+OrderedJson stone_json(const coupling::RunView& view, std::size_t i, ClassAcc& acc) {
+  const auto& p = view.particles();
+  const auto& tr = view.tracks()[i];
   OrderedJson s;
   s["id"] = p.id[i];
   s["class"] = p.cls[i];
@@ -88,7 +88,7 @@ OrderedJson stone_json(const coupling::OneWaySimulation& sim, std::size_t i, Cla
   s["final_velocity"] = vec(p.v[i]);
   s["final_angular_velocity"] = vec(p.omega[i]);
   s["terminal_speed"] =
-      sim.model().water.present ? OrderedJson(sim.terminal_speeds()[i]) : OrderedJson(nullptr);
+      view.model().water.present ? OrderedJson(view.terminal_speeds()[i]) : OrderedJson(nullptr);
   acc.count += 1;
   acc.landed += landed;
   acc.reached_bed += reached;
@@ -127,12 +127,12 @@ OrderedJson class_json(int cls, const ClassAcc& a, double speed, double depth) {
 // How much of the throw met the design: landed stones inside the design area by their landing
 // point (centre at first bed contact) and by where they came to rest (final centre; with
 // contacts they roll on), by count and by mass, of all stones.
-OrderedJson design_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
-  const auto& p = sim.particles();
+OrderedJson design_json(const scene::Scene& sc, const coupling::RunView& view) {
+  const auto& p = view.particles();
   std::size_t inside = 0, rest_inside = 0;
   double m_inside = 0.0, m_rest = 0.0, m_all = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto& tr = sim.tracks()[i];
+    const auto& tr = view.tracks()[i];
     m_all += p.mass[i];
     if (tr.status != coupling::StoneStatus::landed) continue;
     if (analysis::inside(sc.design.area, tr.landing_point.x(), tr.landing_point.y())) {
@@ -155,12 +155,12 @@ OrderedJson design_json(const scene::Scene& sc, const coupling::OneWaySimulation
 
 // Placement quality against the design (analysis/placement.hpp): accurate, sufficient, uniform.
 // Stones rest where the run left them (final centre of every landed stone).
-OrderedJson placement_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
-  const auto& p = sim.particles();
+OrderedJson placement_json(const scene::Scene& sc, const coupling::RunView& view) {
+  const auto& p = view.particles();
   std::vector<analysis::DepositStone> st(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     st[i] = {p.x[i].x(), p.x[i].y(), 2.0 * p.radius[i],
-             p.mass[i],  p.cls[i],   sim.tracks()[i].status == coupling::StoneStatus::landed};
+             p.mass[i],  p.cls[i],   view.tracks()[i].status == coupling::StoneStatus::landed};
   }
   const analysis::Placement r = analysis::evaluate_placement(placement_spec(sc), st);
   OrderedJson classes = OrderedJson::array();
@@ -259,7 +259,7 @@ OrderedJson fidelity_json(const coupling::FidelityChoice& f) {
   return j;
 }
 
-OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation& sim) {
+OrderedJson scene_json(const scene::Scene& sc, const coupling::RunView& view) {
   OrderedJson s;
   s["name"] = sc.name;
   s["description"] = sc.description;
@@ -270,19 +270,19 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
                                 : OrderedJson(nullptr);
   const char* profiles[] = {"uniform", "log", "power", "table"};
   s["current"] = {{"profile", profiles[static_cast<int>(sc.current.profile)]},
-                  {"depth_mean_speed", sc.water.present ? sim.model().current.depth_mean() : 0.0},
+                  {"depth_mean_speed", sc.water.present ? view.model().current.depth_mean() : 0.0},
                   {"direction_deg", sc.current.direction_deg}};
   if (sc.water.present) {
     // The steady profile sampled bed to surface, so the report draws the flow behind the
     // stones from summary.json alone (41 points resolve the log law's near-bed bend).
     OrderedJson z = OrderedJson::array(), u = OrderedJson::array();
-    const auto& current = sim.model().current;
+    const auto& current = view.model().current;
     constexpr int kSamples = 41;
     for (int k = 0; k < kSamples; ++k) {
       const double zk = sc.water.depth * k / (kSamples - 1.0);
       z.push_back(zk);
       // The field every stone feels: with a bed layer, uniform above the wall layer.
-      const auto& model = sim.model();
+      const auto& model = view.model();
       const double outer = current.speed(zk);
       const double f =
           model.bed_layer && outer > 0.0
@@ -333,12 +333,12 @@ OrderedJson scene_json(const scene::Scene& sc, const coupling::OneWaySimulation&
 
 }  // namespace
 
-OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulation& sim,
+OrderedJson make_summary(const scene::Scene& sc, const coupling::RunView& view,
                          const RunFacts& facts) {
-  const auto& p = sim.particles();
+  const auto& p = view.particles();
   std::map<int, ClassAcc> classes;
   OrderedJson stones = OrderedJson::array();
-  coupling::OneWayModel reference = sim.model();
+  coupling::OneWayModel reference = view.model();
   reference.drag = coupling::SchillerNaumann{};
   for (std::size_t i = 0; i < p.size(); ++i) {
     ClassAcc& acc = classes[p.cls[i]];
@@ -346,18 +346,18 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
       acc.diameter = 2.0 * p.radius[i];
       acc.mass = p.mass[i];
       acc.density = p.mass[i] / sphere_volume(acc.diameter);
-      if (sim.model().water.present) {
-        acc.w_s = sim.terminal_speeds()[i];
+      if (view.model().water.present) {
+        acc.w_s = view.terminal_speeds()[i];
         acc.w_ref = coupling::terminal_speed(reference, {acc.diameter, acc.mass});
       }
     }
-    stones.push_back(stone_json(sim, i, acc));
+    stones.push_back(stone_json(view, i, acc));
   }
   std::size_t landed = 0, exited = 0;
   OrderedJson cls = OrderedJson::array();
   for (const auto& [k, a] : classes) {
     cls.push_back(class_json(k, a,
-                             sim.model().water.present ? sim.model().current.depth_mean() : 0.0,
+                             view.model().water.present ? view.model().current.depth_mean() : 0.0,
                              sc.water.present ? sc.water.depth : 0.0));
     landed += a.landed;
     exited += a.exited;
@@ -365,7 +365,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
   OrderedJson run;
   run["version"] = RIPRAP_VERSION;
   run["fidelity"] = fidelity_json(facts.fidelity);
-  if (const coupling::TwoWayCoupler* tw = sim.two_way()) {  // what the coupled loop did
+  if (const coupling::TwoWayCoupler* tw = view.two_way()) {  // what the coupled loop did
     const auto& g = tw->solver().grid();
     const auto& t = tw->totals();
     run["fidelity"]["two_way"] = {
@@ -387,9 +387,9 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
         {"wall_seconds_dem", t.wall_dem}};
   }
   // The turbulence model that ran (io/turbulence_json.hpp).
-  run["turbulence"] = turbulence_json(sc, sim.two_way() != nullptr);
-  if (sim.contacts()) {
-    const auto& c = sim.contact_totals();
+  run["turbulence"] = turbulence_json(sc, view.two_way() != nullptr);
+  if (view.contacts()) {
+    const auto& c = view.contact_totals();
     run["time_stepping"] = {
         {"integrator",
          "velocity Verlet with exact drag half-kicks; contact steps only near contacts, per-stone "
@@ -406,9 +406,9 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
         {"particle_steps", c.particle_steps},
         {"contact_particle_steps", c.contact_particle_steps},
         {"max_contact_mode", c.max_contact_mode},
-        {"crushed", sim.crushed_stones()},
+        {"crushed", view.crushed_stones()},
         {"sleep",
-         {{"enabled", sim.contact_sleep()},
+         {{"enabled", view.contact_sleep()},
           {"fell_asleep", c.sleeps},
           {"woken", c.wakes},
           {"max_asleep", c.max_sleeping},
@@ -419,19 +419,19 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
                             {"max_step", sc.time.max_step}};
   }
   // Which DEM and time settings were automatic, and why (io/auto_settings.hpp).
-  run["time_stepping"]["auto"] = auto_settings_json(sc, sim.contacts());
+  run["time_stepping"]["auto"] = auto_settings_json(sc, view.contacts());
   {
-    const coupling::DragClamps& dc = *sim.model().drag_clamps;
+    const coupling::DragClamps& dc = *view.model().drag_clamps;
     run["drag_clamps"] = {
         {"fluid_fraction_below_floor", dc.below.load()},
         {"fluid_fraction_above_one", dc.above.load()},
-        {"floor", coupling::drag_fluid_fraction_floor(sim.model().drag)},
+        {"floor", coupling::drag_fluid_fraction_floor(view.model().drag)},
         {"meaning",
          "drag evaluations whose fluid fraction lay outside the law's range and was clamped"}};
   }
-  run["steps"] = sim.steps();
-  run["frames"] = sim.frames().size();
-  run["simulated_time"] = sim.time();
+  run["steps"] = view.steps();
+  run["frames"] = view.frames().size();
+  run["simulated_time"] = view.time();
   run["end"] = sc.time.auto_end ? "auto" : "fixed";
   run["stones"] = p.size();
   run["landed"] = landed;
@@ -439,14 +439,14 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::OneWaySimulatio
   run["in_flight"] = p.size() - landed - exited;
   run["warnings"] = facts.warnings;
   if (sc.design.area.size() >= 3) {
-    run["design"] = design_json(sc, sim);
-    run["placement"] = placement_json(sc, sim);
+    run["design"] = design_json(sc, view);
+    run["placement"] = placement_json(sc, view);
   }
-  if (sc.campaign.enabled()) run["campaign"] = campaign_json(sc, sim);
+  if (sc.campaign.enabled()) run["campaign"] = campaign_json(sc, view);
 
   OrderedJson out;
   out["riprap"] = {{"version", RIPRAP_VERSION}, {"summary_schema", 1}};
-  out["scene"] = scene_json(sc, sim);
+  out["scene"] = scene_json(sc, view);
   out["run"] = run;
   out["classes"] = cls;
   {

@@ -13,7 +13,7 @@
 #include "common/text_file.hpp"
 
 #include "coupling/fidelity.hpp"
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "scene/scene.hpp"
 
 namespace riprap::io {
@@ -30,7 +30,7 @@ struct RunFacts {
   WallTimes wall;
 };
 
-OrderedJson make_summary(const scene::Scene& scene, const coupling::OneWaySimulation& sim,
+OrderedJson make_summary(const scene::Scene& scene, const coupling::RunView& view,
                          const RunFacts& facts);
 
 /// Whole-file atomic text write (common/text_file.hpp), for the io writers and the CLI.

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "common/bed_surface.hpp"
-#include "coupling/simulation.hpp"
+#include "coupling/run_state.hpp"
 #include "dem/particles.hpp"
 
 namespace riprap::io {

@@ -18,7 +18,7 @@ namespace {
 TEST(FlowReport, LoadRunReadsTheGridFlowSlicesOfResultsH5) {
   unsetenv("DISPLAY");
   const io_test::FlowRun fr = io_test::make_flow_run("report_flow");
-  const auto summary = io::make_summary(fr.run.scene, *fr.run.sim, io::RunFacts{});
+  const auto summary = io::make_summary(fr.run.scene, fr.run.sim->view(), io::RunFacts{});
   const render::RunData r = render::load_run(fr.run.dir, summary);
   ASSERT_TRUE(r.flow.has_value());
   const fluid::Grid g = io_test::flow_grid();

@@ -157,7 +157,7 @@ TEST(CheckpointFiles, KeepsTwoAndFallsBackWhenTheNewestIsCutShortOrDamaged) {
     for (int k = 0; k < 3; ++k) {
       s.sim->advance_frame();
       EXPECT_TRUE(ck.due(s.sim->frames().size()));
-      ck.write(s.sc, *s.sim, {1.0, 2.0, 3.0}, 0.5);
+      ck.write(s.sc, s.sim->view(), {1.0, 2.0, 3.0}, 0.5);
       EXPECT_FALSE(ck.due(s.sim->frames().size()));
       states.push_back(state_of(*s.sim));
     }
@@ -231,7 +231,7 @@ TEST(CheckpointFiles, ResumedCheckpointerCutsTheLogBackAndContinuesTheSequence) 
     io::Checkpointer ck(dir, io::parse_checkpoint_every("2frames"));
     for (int k = 0; k < 4; ++k) {
       s.sim->advance_frame();
-      if (ck.due(s.sim->frames().size())) ck.write(s.sc, *s.sim, {}, 0.0);
+      if (ck.due(s.sim->frames().size())) ck.write(s.sc, s.sim->view(), {}, 0.0);
     }
   }
   const fs::path log = dir / "checkpoint" / "frames.rrfl";
@@ -246,7 +246,7 @@ TEST(CheckpointFiles, ResumedCheckpointerCutsTheLogBackAndContinuesTheSequence) 
     s.sim->advance_frame();
     s.sim->advance_frame();
     ASSERT_TRUE(ck.due(s.sim->frames().size()));
-    EXPECT_EQ(ck.write(s.sc, *s.sim, {}, 0.0).filename(), "checkpoint_000003.rrck");
+    EXPECT_EQ(ck.write(s.sc, s.sim->view(), {}, 0.0).filename(), "checkpoint_000003.rrck");
   }
   const io::LoadedCheckpoint c = io::load_checkpoint(dir);
   EXPECT_EQ(c.sequence, 3u);

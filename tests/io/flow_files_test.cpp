@@ -309,7 +309,7 @@ TEST_F(FlowFiles, CheckpointFrameLogReturnsThePlanesBitForBit) {
   every.text = "1frame";
   {
     io::Checkpointer ck(d, every);
-    ck.write(run().run.scene, *run().run.sim, io::WallTimes{}, 0.0, all_of(run().flows));
+    ck.write(run().run.scene, run().run.sim->view(), io::WallTimes{}, 0.0, all_of(run().flows));
   }
   const io::LoadedCheckpoint c = io::load_checkpoint(d);
   ASSERT_TRUE(c.has_flow);
@@ -349,8 +349,8 @@ TEST_F(FlowFiles, ResumeRebuildsResultsFromTheLoggedPlanesAndReportsAMissingFlow
     const io::FlowFrameSource last = [&r](std::size_t k) {
       return k + 1 == r.flows.size() ? &r.flows[k] : nullptr;
     };
-    io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::resume, last,
-                        &logged);
+    io::RunFileWriter w(r.run.dir, r.run.scene, r.run.sim->view(), io::RunFileWriter::Start::resume,
+                        last, &logged);
     ASSERT_EQ(w.missing_flow_files(), std::vector<std::string>{io::flow_frame_name(2)});
     w.finish();
   }
@@ -366,7 +366,7 @@ TEST_F(FlowFiles, ResumeRebuildsResultsFromTheLoggedPlanesAndReportsAMissingFlow
   EXPECT_EQ(read_h5(f, "/flow/mid_depth/pressure", &dims), mid);
   H5Fclose(f);
   // without the logged planes a resumed two-way run cannot rebuild results.h5
-  EXPECT_THROW(io::RunFileWriter(r.run.dir, r.run.scene, *r.run.sim,
+  EXPECT_THROW(io::RunFileWriter(r.run.dir, r.run.scene, r.run.sim->view(),
                                  io::RunFileWriter::Start::resume, all_of(r.flows), nullptr),
                std::logic_error);
   fs::remove_all(r.run.dir);
@@ -383,7 +383,7 @@ TEST(FlowFilesErrors, MissingSnapshotIsALogicErrorNotAShortFile) {
   std::vector<fluid::FlowSnapshot> flows{io_test::flow_snapshot_at(r.sim->frames()[0].time)};
   const fs::path d = fs::temp_directory_path() / ("riprap_io_flow_err_" + std::to_string(getpid()));
   {
-    io::RunFileWriter w(d, r.scene, *r.sim, io::RunFileWriter::Start::fresh, all_of(flows));
+    io::RunFileWriter w(d, r.scene, r.sim->view(), io::RunFileWriter::Start::fresh, all_of(flows));
     EXPECT_THROW(w.write_new_frames(), std::logic_error);
   }
   EXPECT_FALSE(fs::exists(d / "results.h5"));

@@ -83,7 +83,8 @@ inline FlowRun make_flow_run(const std::string& tag,
     if (k >= r.flows.size() || (k < released && k + 1 != r.flows.size())) return nullptr;
     return &r.flows[k];
   };
-  io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::fresh, source);
+  io::RunFileWriter w(r.run.dir, r.run.scene, r.run.sim->view(), io::RunFileWriter::Start::fresh,
+                      source);
   while (!r.run.sim->finished()) {
     r.run.sim->advance_frame();
     while (r.flows.size() < r.run.sim->frames().size())

@@ -46,7 +46,7 @@ inline Run make_run(const std::string& tag, const std::vector<std::string>& over
   r.dir = std::filesystem::temp_directory_path() /
           ("riprap_io_" + tag + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(r.dir);
-  io::write_run_files(r.dir, r.scene, *r.sim);
+  io::write_run_files(r.dir, r.scene, r.sim->view());
   return r;
 }
 

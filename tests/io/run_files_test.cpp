@@ -46,7 +46,7 @@ TEST(RunFiles, StreamingWritesTheSameFilesAsAfterTheRun) {
                                  scene::make_stones(after.scene),
                                  scene::make_run_controls(after.scene));
   {
-    io::RunFileWriter w(dir, after.scene, sim);
+    io::RunFileWriter w(dir, after.scene, sim.view());
     while (!sim.finished()) {
       sim.advance_frame();
       w.write_new_frames();
@@ -84,7 +84,7 @@ TEST(RunFiles, AnUnfinishedWriterLeavesNothingPassingAsComplete) {
       fs::temp_directory_path() / ("riprap_io_unfinished_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   {
-    io::RunFileWriter w(dir, sc, sim);
+    io::RunFileWriter w(dir, sc, sim.view());
     for (int k = 0; k < 3; ++k) {
       sim.advance_frame();
       w.write_new_frames();
@@ -103,12 +103,12 @@ TEST(RunFiles, ANewRunClearsTheOutputsOfAnEarlierOne) {
   const fs::path stale = r.dir / "vtk" / io::stones_frame_name(99999);
   std::ofstream(stale) << "old";
   std::ofstream(r.dir / "vtk" / "notes.txt") << "the user's";
-  io::write_run_files(r.dir, r.scene, *r.sim);
+  io::write_run_files(r.dir, r.scene, r.sim->view());
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_TRUE(fs::exists(r.dir / "vtk" / "notes.txt"));  // only riprap's own names go
   EXPECT_TRUE(fs::exists(r.dir / "results.h5"));
   r.scene.output.hdf5 = false;
-  io::write_run_files(r.dir, r.scene, *r.sim);
+  io::write_run_files(r.dir, r.scene, r.sim->view());
   EXPECT_FALSE(fs::exists(r.dir / "results.h5")) << "a results.h5 of an earlier run was kept";
   fs::remove_all(r.dir);
 }
