@@ -84,9 +84,9 @@ void write_status(const fs::path& dir, const std::string& state, const std::stri
   io::write_text_atomic(dir / "status.json", j.dump(2) + "\n");
 }
 
-std::unique_ptr<coupling::OneWaySimulation> make_simulation(
+std::unique_ptr<coupling::Simulation> make_simulation(
     const scene::Scene& sc, const std::vector<coupling::StoneInit>& stones) {
-  auto sim = std::make_unique<coupling::OneWaySimulation>(
+  auto sim = std::make_unique<coupling::Simulation>(
       scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
       scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
   // Turbulent dispersion (/current/turbulence): one-way, the walk on the current; two-way, its
@@ -234,7 +234,7 @@ io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::RunView& t
 /// One run segment: from the start, or from a restored checkpoint, to the end.
 struct Segment {
   const scene::Scene& sc;
-  coupling::OneWaySimulation& sim;
+  coupling::Simulation& sim;
   coupling::FidelityChoice fid;
   fs::path out;
   bool quiet = false;
@@ -289,7 +289,7 @@ void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
 
 int execute(const Segment& g) {
   const scene::Scene& sc = g.sc;
-  coupling::OneWaySimulation& sim = g.sim;
+  coupling::Simulation& sim = g.sim;
   io::RunFacts facts;
   facts.fidelity = g.fid;
   io::WallTimes before;  // wall time of earlier segments (up to their last checkpoint)

@@ -103,9 +103,8 @@ scene::Json moved_scene(const scene::Json& base, const scene::Scene& sc, const V
 Outcome simulate(const scene::Scene& sc) {
   const double t0 = wall_seconds();
   const auto stones = scene::make_stones(sc);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
-                                 scene::make_run_controls(sc),
-                                 scene::make_contact_setup(sc, stones.size()));
+  coupling::Simulation sim(scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
+                           scene::make_contact_setup(sc, stones.size()));
   if (auto pert = scene::make_flow_perturbation(sc, stones)) sim.add_flow_perturbation(pert);
   while (!sim.finished()) sim.advance_frame();
   Outcome o;

@@ -54,7 +54,7 @@ struct WriteTiming {
   std::uintmax_t bytes;
 };
 
-WriteTiming time_writes(const fs::path& dir, scene::Scene sc, const coupling::OneWaySimulation& sim,
+WriteTiming time_writes(const fs::path& dir, scene::Scene sc, const coupling::Simulation& sim,
                         bool vtk, bool hdf5, int reps) {
   sc.output.vtk = vtk;
   sc.output.hdf5 = hdf5;
@@ -82,7 +82,7 @@ struct CheckpointTiming {
 };
 
 CheckpointTiming time_checkpoints(const fs::path& dir, const scene::Scene& sc,
-                                  const coupling::OneWaySimulation& sim, int reps) {
+                                  const coupling::Simulation& sim, int reps) {
   std::vector<double> t;
   CheckpointTiming r{};
   fs::remove_all(dir);
@@ -115,9 +115,8 @@ WriteTiming time_streamed(const fs::path& dir, const scene::Scene& sc,
   std::uintmax_t bytes = 0;
   for (int r = 0; r < reps; ++r) {
     fs::remove_all(dir);
-    coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
-                                   scene::make_run_controls(sc),
-                                   scene::make_contact_setup(sc, stones.size()));
+    coupling::Simulation sim(scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
+                             scene::make_contact_setup(sc, stones.size()));
     double wall = 0.0, cpu = 0.0;
     auto timed = [&](auto&& f) {
       const double t0 = wall_seconds(), c0 = cpu_seconds();
@@ -158,12 +157,12 @@ int main(int argc, char** argv) {
               contacts ? "on (hertz_mindlin)" : "off (point particles)");
 
   std::vector<double> run_t, run_c;
-  std::unique_ptr<coupling::OneWaySimulation> sim;
+  std::unique_ptr<coupling::Simulation> sim;
   for (int r = 0; r < reps; ++r) {
     const double t0 = wall_seconds(), c0 = cpu_seconds();
-    sim = std::make_unique<coupling::OneWaySimulation>(
-        scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
-        scene::make_contact_setup(sc, stones.size()));
+    sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(sc), stones,
+                                                 scene::make_run_controls(sc),
+                                                 scene::make_contact_setup(sc, stones.size()));
     while (!sim->finished()) sim->advance_frame();
     run_c.push_back(cpu_seconds() - c0);
     run_t.push_back(wall_seconds() - t0);

@@ -32,8 +32,7 @@ Timing time_runs(const scene::Scene& sc, int reps) {
   Timing out{};
   for (int r = 0; r < reps; ++r) {
     const double t0 = wall_seconds();
-    coupling::OneWaySimulation sim(scene::make_one_way_model(sc), stones,
-                                   scene::make_run_controls(sc));
+    coupling::Simulation sim(scene::make_one_way_model(sc), stones, scene::make_run_controls(sc));
     while (!sim.finished()) sim.advance_frame();
     t.push_back(wall_seconds() - t0);
     out.steps = sim.steps();

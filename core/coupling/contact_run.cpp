@@ -26,7 +26,7 @@ double time_to_surface(double z0, double vz, double gz, double depth) {
 
 }  // namespace
 
-void OneWaySimulation::prepare_contacts(const ContactSetup& c) {
+void Simulation::prepare_contacts(const ContactSetup& c) {
   const std::size_t n = s_.particles.size();
   s_.join_time.resize(n);
   s_.join_x.resize(n);
@@ -54,7 +54,7 @@ void OneWaySimulation::prepare_contacts(const ContactSetup& c) {
   s_.dem.t = 0.0;
 }
 
-bool OneWaySimulation::near_bed(std::size_t i) const {
+bool Simulation::near_bed(std::size_t i) const {
   return s_.tracks[i].status == StoneStatus::landed ||
          (i < s_.dem.landing_time.size() && std::isfinite(s_.dem.landing_time[i]));
 }
@@ -62,8 +62,8 @@ bool OneWaySimulation::near_bed(std::size_t i) const {
 // The stones' loads for the DEM: the one load equation (fluid_load.hpp) on the run's flow
 // source: weight, buoyancy and the pressure gradient as an explicit force, drag as beta (u - v)
 // (integrated exactly by the DEM), added mass as inertia. In air: weight only.
-dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, const Vec3& v,
-                                               double t) const {
+dem::ParticleLoad Simulation::stone_load(std::size_t i, const Vec3& x, const Vec3& v,
+                                         double t) const {
   // One field for every stone (flow_source.hpp); a landed stone resting on other landed stones
   // feels it at its height above the deposit under it, not above the original bed (the deposit
   // is the bed its wall layer grows on; dem::DemState::support_height).
@@ -77,7 +77,7 @@ dem::ParticleLoad OneWaySimulation::stone_load(std::size_t i, const Vec3& x, con
       .load;
 }
 
-void OneWaySimulation::advance_with_contacts(double t1) {
+void Simulation::advance_with_contacts(double t1) {
   const OneWayModel& m = model_;
   auto loads = [this](std::size_t i, const Vec3& x, const Vec3& v, double t) {
     return stone_load(i, x, v, t);
@@ -126,13 +126,13 @@ void OneWaySimulation::advance_with_contacts(double t1) {
   }
 }
 
-double OneWaySimulation::outer_step() const {
+double Simulation::outer_step() const {
   if (!s_.two_way) return controls_.outer_step;
   const fluid::TimeSpec& ts = s_.two_way->solver().spec().time;
   return ts.fixed_dt > 0.0 ? ts.fixed_dt : ts.dt_max;
 }
 
-void OneWaySimulation::advance_outer(double t1) {
+void Simulation::advance_outer(double t1) {
   if (s_.two_way) {
     advance_two_way(t1);
   } else {
@@ -140,7 +140,7 @@ void OneWaySimulation::advance_outer(double t1) {
   }
 }
 
-void OneWaySimulation::advance_frame_on_grid() {
+void Simulation::advance_frame_on_grid() {
   const double h = outer_step();
   const double eps = 1e-6 * h;
   double t1 = s_.frames.back().time + controls_.frame_interval;
@@ -173,7 +173,7 @@ void OneWaySimulation::advance_frame_on_grid() {
   record_frame_ahead(t1);
 }
 
-void OneWaySimulation::record_frame_ahead(double t_f) {
+void Simulation::record_frame_ahead(double t_f) {
   dem::Particles p = s_.particles;
   std::vector<StoneTrack> tracks = s_.tracks;
   dem::DemState st = s_.dem;

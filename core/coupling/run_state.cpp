@@ -100,11 +100,12 @@ Progress RunView::progress() const {
 
 // The model (current, drag law, domain) and the controls are immutable and rebuilt from the
 // scene; everything the loop changes is here. Layout 2: + the flow source's state and the
-// two-way coupler's (TwoWayCoupler::save_state, with the grid solver's fields). Read back by
+// two-way coupler's (TwoWayCoupler::save_state, with the grid solver's fields). Layout 3: the
+// tag follows the class's name (coupling::OneWaySimulation v2 is refused by name). Read back by
 // Simulation::restore_state (simulation.cpp), field for field.
 void RunView::save_state(ArchiveWriter& ar) const {
   const RunState& s = *state_;
-  ar.begin("coupling::OneWaySimulation", 2);
+  ar.begin("coupling::Simulation", 3);
   ar.put(static_cast<std::uint64_t>(s.frames.size()));
   dem::save(ar, s.particles);
   ar.put_structs("coupling::StoneTrack", kStoneTrackLayout, s.tracks);

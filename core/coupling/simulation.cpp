@@ -8,9 +8,8 @@
 
 namespace riprap::coupling {
 
-OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones,
-                                   RunControls controls, ContactSetup contacts,
-                                   const TwoWaySetup& two_way)
+Simulation::Simulation(OneWayModel model, const std::vector<StoneInit>& stones,
+                       RunControls controls, ContactSetup contacts, const TwoWaySetup& two_way)
     : model_(std::move(model)), load_params_(load_params(model_)), controls_(controls) {
   s_.flow = std::make_shared<PrescribedFlow>(model_);
   s_.particles.reserve(stones.size());
@@ -53,7 +52,7 @@ OneWaySimulation::OneWaySimulation(OneWayModel model, const std::vector<StoneIni
   record_frame();
 }
 
-void OneWaySimulation::add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
+void Simulation::add_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
   if (s_.two_way) {  // the coupler samples the grid through its own source (two_way.hpp)
     s_.two_way->set_flow_perturbation(std::move(perturbation));
     return;
@@ -61,7 +60,7 @@ void OneWaySimulation::add_flow_perturbation(std::shared_ptr<FlowPerturbation> p
   s_.flow = std::make_shared<PerturbedFlow>(std::move(s_.flow), std::move(perturbation));
 }
 
-bool OneWaySimulation::all_settled() const {
+bool Simulation::all_settled() const {
   for (std::size_t i = 0; i < s_.tracks.size(); ++i) {
     const StoneTrack& tr = s_.tracks[i];
     if (tr.status == StoneStatus::exited) continue;
@@ -71,7 +70,7 @@ bool OneWaySimulation::all_settled() const {
   return true;
 }
 
-void OneWaySimulation::advance_frame() {
+void Simulation::advance_frame() {
   if (s_.finished) return;
   // The DEM paths (one-way with contacts, two-way) run on a fixed outer-step grid whatever the
   // output cadence (contact_run.cpp); point particles step stone by stone.
@@ -100,7 +99,7 @@ void OneWaySimulation::advance_frame() {
 }
 
 // The guard of "auto" runs: name what keeps the run going, how many stones and the fastest.
-void OneWaySimulation::throw_time_cap() const {
+void Simulation::throw_time_cap() const {
   // Name what keeps the run going: how many stones, and the fastest of them.
   std::size_t moving = 0, fastest = 0;
   for (std::size_t i = 0; i < s_.tracks.size(); ++i) {
@@ -122,7 +121,7 @@ void OneWaySimulation::throw_time_cap() const {
           ") m); the run was stopped instead of running on (a fixed time.end avoids this)");
 }
 
-void OneWaySimulation::advance_point_particles(double t1) {
+void Simulation::advance_point_particles(double t1) {
   const auto n = static_cast<std::ptrdiff_t>(s_.particles.size());
   // Stones are independent in one-way coupling; each writes only its own slots, so the result
   // does not depend on the thread count or schedule. An exception must not leave the parallel
@@ -150,7 +149,7 @@ void OneWaySimulation::advance_point_particles(double t1) {
   if (error) std::rethrow_exception(error);
 }
 
-void OneWaySimulation::record_frame() {
+void Simulation::record_frame() {
   Frame f;
   f.time = s_.t;
   f.x = s_.particles.x;
@@ -182,8 +181,8 @@ void OneWaySimulation::record_frame() {
 }
 
 // Reads what RunView::save_state (run_state.cpp) wrote, field for field.
-void OneWaySimulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
-  ar.begin("coupling::OneWaySimulation", 2);
+void Simulation::restore_state(ArchiveReader& ar, std::vector<Frame> frames) {
+  ar.begin("coupling::Simulation", 3);
   if (ar.get<std::uint64_t>() != frames.size())
     throw CheckpointError("checkpoint: frame log and state disagree on the number of frames");
   const std::vector<std::int64_t> ids = s_.particles.id;

@@ -1,17 +1,20 @@
 #pragma once
-// The run loop of one-way coupling (the prescribed current moves the stones; the stones do not
-// move the water). It advances every stone frame by frame (output cadence in simulated time),
-// records a frame after each, and stops when every stone has landed and come to rest or left
-// the domain ("auto") or at a fixed end time. Two ways to move stones:
-//  - point particles (contact model "none"): each stone sub-steps on its own drag relaxation
-//    time with RK4 and exact event location, and the bed stops it at first contact
-//    (one_way.hpp);
-//  - with contacts (Hertz-Mindlin DEM, dem/advance.hpp): contact-sized steps only for stones in
-//    or near contact, per-stone drag-relaxation steps in free flight; stones bounce, roll and
-//    pile up on the bed. The DEM advances in outer steps of RunControls::outer_step on a fixed
-//    time grid, never cut at frame times, so the output cadence changes no result. A stone released
-//    above the water falls ballistically (air drag neglected) to its exact water-entry point before
-//    it joins the DEM.
+// The run loop of every fidelity. It advances every stone frame by frame (output cadence in
+// simulated time), records a frame after each, and stops when every stone has landed and come to
+// rest or left the domain ("auto") or at a fixed end time. Three ways to move stones:
+//  - point particles in the prescribed current (one-way, contact model "none"): each stone
+//    sub-steps on its own drag relaxation time with RK4 and exact event location, and the bed
+//    stops it at first contact (one_way.hpp);
+//  - with contacts in the prescribed current (one-way, Hertz-Mindlin DEM, dem/advance.hpp):
+//    contact-sized steps only for stones in or near contact, per-stone drag-relaxation steps in
+//    free flight; stones bounce, roll and pile up on the bed (contact_run.cpp);
+//  - two-way: the grid fluid and the DEM stones in one coupled step (two_way.hpp,
+//    two_way_run.cpp).
+// The DEM paths advance in outer steps on a fixed time grid, never cut at frame times, so the
+// output cadence changes no result. A stone released above the water falls ballistically (air
+// drag neglected) to its exact water-entry point before it joins the DEM.
+// What the run changes lives in one RunState (run_state.hpp); writers and reports read it
+// through view(), never through this class.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -56,12 +59,12 @@ struct ContactSetup {
   dem::DemSpec spec;
 };
 
-class OneWaySimulation {
+class Simulation {
  public:
   /// two_way.enabled: the grid fluid and the stones in one coupled loop (two_way.hpp); it runs
   /// the DEM (contacts on) whatever `contacts` says.
-  OneWaySimulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls,
-                   ContactSetup contacts = {}, const TwoWaySetup& two_way = {});
+  Simulation(OneWayModel model, const std::vector<StoneInit>& stones, RunControls controls,
+             ContactSetup contacts = {}, const TwoWaySetup& two_way = {});
 
   /// Adds a per-stone velocity perturbation to the flow the stones feel (flow_source.hpp; e.g.
   /// turbulent dispersion); call before the first advance_frame(). Its state is saved with the

@@ -94,7 +94,7 @@ struct TwoWayTotals {
   double wall_fluid = 0.0, wall_dem = 0.0;  ///< wall seconds in the fluid step and the DEM
 };
 
-/// The run state the coupled step advances (owned by the run, OneWaySimulation).
+/// The run state the coupled step advances (owned by the run, Simulation).
 struct CoupledRun {
   const OneWayModel* model = nullptr;
   dem::Particles* p = nullptr;

@@ -5,11 +5,11 @@
 
 namespace riprap::coupling {
 
-void OneWaySimulation::release_flow_frames(std::size_t k) {
+void Simulation::release_flow_frames(std::size_t k) {
   if (s_.two_way) s_.two_way->release_flow_frames(k);
 }
 
-void OneWaySimulation::advance_two_way(double t1) {
+void Simulation::advance_two_way(double t1) {
   CoupledRun run;
   run.model = &model_;
   run.p = &s_.particles;

@@ -255,7 +255,7 @@ Scene throw_scene(const Scene& s, std::size_t k, double open_time) {
 double first_throw_span(const Scene& t, const std::vector<coupling::StoneInit>& stones) {
   coupling::RunControls rc = make_run_controls(t);
   rc.auto_end = true;
-  coupling::OneWaySimulation sim(make_one_way_model(t), stones, rc, coupling::ContactSetup{});
+  coupling::Simulation sim(make_one_way_model(t), stones, rc, coupling::ContactSetup{});
   while (!sim.finished()) sim.advance_frame();
   double first = std::numeric_limits<double>::infinity(), last = 0.0;
   for (const auto& tr : sim.tracks()) {

@@ -250,7 +250,7 @@ coupling::TwoWaySetup make_two_way_setup(const Scene& s,
 /// when the scene has fewer than two stones (stone_count: the stones make_stones gave).
 coupling::ContactSetup make_contact_setup(const Scene& s, std::size_t stone_count);
 /// The turbulent dispersion of /current/turbulence for these stones (coupling/turbulence/
-/// dispersion.hpp), to install with OneWaySimulation::add_flow_perturbation; null for "none"
+/// dispersion.hpp), to install with Simulation::add_flow_perturbation; null for "none"
 /// and dry runs.
 std::shared_ptr<coupling::FlowPerturbation> make_flow_perturbation(
     const Scene& s, const std::vector<coupling::StoneInit>& stones);

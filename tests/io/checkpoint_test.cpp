@@ -34,16 +34,16 @@ std::vector<std::string> dem_overrides() {
 
 struct Sim {
   scene::Scene sc;
-  std::unique_ptr<coupling::OneWaySimulation> sim;
+  std::unique_ptr<coupling::Simulation> sim;
 };
 
 Sim make_sim(const std::vector<std::string>& overrides) {
   Sim s;
   s.sc = scene::load_scene_file(kPaper, overrides);
   const auto stones = scene::make_stones(s.sc);
-  s.sim = std::make_unique<coupling::OneWaySimulation>(
-      scene::make_one_way_model(s.sc), stones, scene::make_run_controls(s.sc),
-      scene::make_contact_setup(s.sc, stones.size()));
+  s.sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(s.sc), stones,
+                                                 scene::make_run_controls(s.sc),
+                                                 scene::make_contact_setup(s.sc, stones.size()));
   return s;
 }
 
@@ -58,7 +58,7 @@ bool same_frame(const coupling::Frame& a, const coupling::Frame& b) {
          a.status == b.status;
 }
 
-std::string state_of(const coupling::OneWaySimulation& sim) {
+std::string state_of(const coupling::Simulation& sim) {
   ArchiveWriter ar;
   sim.save_state(ar);
   return ar.bytes();

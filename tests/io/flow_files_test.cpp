@@ -375,9 +375,9 @@ TEST_F(FlowFiles, ResumeRebuildsResultsFromTheLoggedPlanesAndReportsAMissingFlow
 TEST(FlowFilesErrors, MissingSnapshotIsALogicErrorNotAShortFile) {
   io_test::Run r;
   r.scene = scene::load_scene_text(io_test::kSceneText, {});
-  r.sim = std::make_unique<coupling::OneWaySimulation>(scene::make_one_way_model(r.scene),
-                                                       scene::make_stones(r.scene),
-                                                       scene::make_run_controls(r.scene));
+  r.sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(r.scene),
+                                                 scene::make_stones(r.scene),
+                                                 scene::make_run_controls(r.scene));
   r.sim->advance_frame();
   r.sim->advance_frame();
   std::vector<fluid::FlowSnapshot> flows{io_test::flow_snapshot_at(r.sim->frames()[0].time)};

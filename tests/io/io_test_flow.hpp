@@ -68,9 +68,9 @@ inline FlowRun make_flow_run(const std::string& tag,
                              const std::vector<std::string>& overrides = {}) {
   FlowRun r;
   r.run.scene = scene::load_scene_text(kSceneText, overrides);
-  r.run.sim = std::make_unique<coupling::OneWaySimulation>(scene::make_one_way_model(r.run.scene),
-                                                           scene::make_stones(r.run.scene),
-                                                           scene::make_run_controls(r.run.scene));
+  r.run.sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(r.run.scene),
+                                                     scene::make_stones(r.run.scene),
+                                                     scene::make_run_controls(r.run.scene));
   // Stream as the run command does: the writer reads frames and snapshots as they are recorded.
   r.run.dir = std::filesystem::temp_directory_path() /
               ("riprap_io_" + tag + "_" + std::to_string(::getpid()));

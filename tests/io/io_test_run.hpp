@@ -31,7 +31,7 @@ inline const char* kSceneText = R"({
 
 struct Run {
   scene::Scene scene;
-  std::unique_ptr<coupling::OneWaySimulation> sim;
+  std::unique_ptr<coupling::Simulation> sim;
   std::filesystem::path dir;
 };
 
@@ -39,9 +39,9 @@ struct Run {
 inline Run make_run(const std::string& tag, const std::vector<std::string>& overrides = {}) {
   Run r;
   r.scene = scene::load_scene_text(kSceneText, overrides);
-  r.sim = std::make_unique<coupling::OneWaySimulation>(scene::make_one_way_model(r.scene),
-                                                       scene::make_stones(r.scene),
-                                                       scene::make_run_controls(r.scene));
+  r.sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(r.scene),
+                                                 scene::make_stones(r.scene),
+                                                 scene::make_run_controls(r.scene));
   while (!r.sim->finished()) r.sim->advance_frame();
   r.dir = std::filesystem::temp_directory_path() /
           ("riprap_io_" + tag + "_" + std::to_string(::getpid()));

@@ -42,9 +42,8 @@ TEST(RunFiles, StreamingWritesTheSameFilesAsAfterTheRun) {
   io_test::Run after = io_test::make_run("after");  // write_run_files after the run
   const fs::path dir = after.dir.string() + "_streamed";
   fs::remove_all(dir);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(after.scene),
-                                 scene::make_stones(after.scene),
-                                 scene::make_run_controls(after.scene));
+  coupling::Simulation sim(scene::make_one_way_model(after.scene), scene::make_stones(after.scene),
+                           scene::make_run_controls(after.scene));
   {
     io::RunFileWriter w(dir, after.scene, sim.view());
     while (!sim.finished()) {
@@ -78,8 +77,8 @@ TEST(RunFiles, StreamingWritesTheSameFilesAsAfterTheRun) {
 
 TEST(RunFiles, AnUnfinishedWriterLeavesNothingPassingAsComplete) {
   const scene::Scene sc = scene::load_scene_text(io_test::kSceneText);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(sc), scene::make_stones(sc),
-                                 scene::make_run_controls(sc));
+  coupling::Simulation sim(scene::make_one_way_model(sc), scene::make_stones(sc),
+                           scene::make_run_controls(sc));
   const fs::path dir =
       fs::temp_directory_path() / ("riprap_io_unfinished_" + std::to_string(::getpid()));
   fs::remove_all(dir);

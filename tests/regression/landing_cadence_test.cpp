@@ -16,15 +16,15 @@
 namespace riprap {
 namespace {
 
-std::unique_ptr<coupling::OneWaySimulation> run_paper(double fps) {
+std::unique_ptr<coupling::Simulation> run_paper(double fps) {
   const scene::Scene sc =
       scene::load_scene_file(std::string(RIPRAP_SOURCE_DIR) + "/samples/paper-2.00.json",
                              {"output.frames_per_second=" + std::to_string(fps), "output.vtk=false",
                               "output.hdf5=false", "output.report=false"});
   const auto stones = scene::make_stones(sc);
-  auto sim = std::make_unique<coupling::OneWaySimulation>(
-      scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
-      scene::make_contact_setup(sc, stones.size()));
+  auto sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(sc), stones,
+                                                    scene::make_run_controls(sc),
+                                                    scene::make_contact_setup(sc, stones.size()));
   EXPECT_TRUE(sim->contacts());
   while (!sim->finished()) sim->advance_frame();
   return sim;
@@ -34,7 +34,7 @@ struct ClassMeans {
   std::vector<double> drift, settling;
 };
 
-ClassMeans class_means(const coupling::OneWaySimulation& sim) {
+ClassMeans class_means(const coupling::Simulation& sim) {
   ClassMeans c;
   std::vector<int> n;
   const auto& p = sim.particles();

@@ -28,16 +28,16 @@ scene::Scene small_scene(double fps) {
        "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
 }
 
-std::unique_ptr<coupling::OneWaySimulation> make(const scene::Scene& sc) {
+std::unique_ptr<coupling::Simulation> make(const scene::Scene& sc) {
   const auto stones = scene::make_stones(sc);
-  auto sim = std::make_unique<coupling::OneWaySimulation>(
+  auto sim = std::make_unique<coupling::Simulation>(
       scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
       scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
   EXPECT_NE(sim->two_way(), nullptr);
   return sim;
 }
 
-void expect_same_state(const coupling::OneWaySimulation& a, const coupling::OneWaySimulation& b) {
+void expect_same_state(const coupling::Simulation& a, const coupling::Simulation& b) {
   ASSERT_EQ(a.particles().size(), b.particles().size());
   for (std::size_t i = 0; i < a.particles().size(); ++i) {
     EXPECT_EQ(a.particles().x[i], b.particles().x[i]) << "position of stone " << i;
@@ -122,9 +122,8 @@ TEST(TwoWayRun, ResumeOfAOneWayStateIntoATwoWayRunIsRefused) {
        "stones.gradation.table=[{\"mass\": 16, \"density\": 2650, \"count\": 3}]",
        "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
   const auto stones = scene::make_stones(one);
-  coupling::OneWaySimulation a(scene::make_one_way_model(one), stones,
-                               scene::make_run_controls(one),
-                               scene::make_contact_setup(one, stones.size()));
+  coupling::Simulation a(scene::make_one_way_model(one), stones, scene::make_run_controls(one),
+                         scene::make_contact_setup(one, stones.size()));
   a.advance_frame();
   ArchiveWriter w;
   a.save_state(w);

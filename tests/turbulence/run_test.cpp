@@ -36,8 +36,8 @@ struct Landing {
 Landing run(const std::string& text) {
   const scene::Scene s = scene::load_scene_text(text);
   const auto stones = scene::make_stones(s);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(s), stones, scene::make_run_controls(s),
-                                 scene::make_contact_setup(s, stones.size()));
+  coupling::Simulation sim(scene::make_one_way_model(s), stones, scene::make_run_controls(s),
+                           scene::make_contact_setup(s, stones.size()));
   if (auto p = scene::make_flow_perturbation(s, stones)) sim.add_flow_perturbation(p);
   while (!sim.finished()) sim.advance_frame();
   Landing l;
@@ -86,14 +86,14 @@ TEST(TurbulentRun, ResumeIsBitIdentical) {
     const scene::Scene s = scene::load_scene_text(text);
     const auto stones = scene::make_stones(s);
     auto make = [&] {
-      auto sim = std::make_unique<coupling::OneWaySimulation>(
+      auto sim = std::make_unique<coupling::Simulation>(
           scene::make_one_way_model(s), stones, scene::make_run_controls(s),
           scene::make_contact_setup(s, stones.size()));
       sim->add_flow_perturbation(scene::make_flow_perturbation(s, stones));
       return sim;
     };
     auto whole_p = make(), first_p = make(), resumed_p = make();
-    coupling::OneWaySimulation &whole = *whole_p, &first = *first_p, &resumed = *resumed_p;
+    coupling::Simulation &whole = *whole_p, &first = *first_p, &resumed = *resumed_p;
     for (int k = 0; k < 8; ++k) {
       whole.advance_frame();
       first.advance_frame();

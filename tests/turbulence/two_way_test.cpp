@@ -36,9 +36,9 @@ scene::Scene bag_scene() {
        "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
 }
 
-std::unique_ptr<coupling::OneWaySimulation> make(const scene::Scene& sc) {
+std::unique_ptr<coupling::Simulation> make(const scene::Scene& sc) {
   const auto stones = scene::make_stones(sc);
-  return std::make_unique<coupling::OneWaySimulation>(
+  return std::make_unique<coupling::Simulation>(
       scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
       scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
 }

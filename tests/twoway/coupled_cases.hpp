@@ -1,6 +1,6 @@
 #pragma once
 // Small coupled runs for the two-way tests: a closed box of still water (slip sides and surface,
-// no-slip bed) with stones in it, run by OneWaySimulation with two-way coupling on.
+// no-slip bed) with stones in it, run by Simulation with two-way coupling on.
 #include <memory>
 #include <vector>
 
@@ -20,8 +20,8 @@ struct BoxCase {
   bool sleep = false;
 };
 
-inline std::unique_ptr<OneWaySimulation> make_box_run(const BoxCase& c,
-                                                      const std::vector<StoneInit>& stones) {
+inline std::unique_ptr<Simulation> make_box_run(const BoxCase& c,
+                                                const std::vector<StoneInit>& stones) {
   OneWayModel m;
   m.water.depth = c.size.z();
   m.current = fluid::Current(fluid::CurrentSpec{}, c.size.z());
@@ -47,7 +47,7 @@ inline std::unique_ptr<OneWaySimulation> make_box_run(const BoxCase& c,
   fs.current = fluid::CurrentSpec{};
   fs.time.dt_max = c.dt_max;
   fs.time.fixed_dt = c.fixed_dt;
-  return std::make_unique<OneWaySimulation>(m, stones, rc, cs, tw);
+  return std::make_unique<Simulation>(m, stones, rc, cs, tw);
 }
 
 inline StoneInit stone(std::int64_t id, double d, const Vec3& x, const Vec3& v) {

@@ -41,9 +41,9 @@ TEST(TwoWayCloud, CompactCloudFallsFasterThanItsStones) {
   })";
   const scene::Scene s = scene::load_scene_text(text);
   const auto stones = scene::make_stones(s);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(s), stones, scene::make_run_controls(s),
-                                 scene::make_contact_setup(s, stones.size()),
-                                 scene::make_two_way_setup(s, stones));
+  coupling::Simulation sim(scene::make_one_way_model(s), stones, scene::make_run_controls(s),
+                           scene::make_contact_setup(s, stones.size()),
+                           scene::make_two_way_setup(s, stones));
   ASSERT_NE(sim.two_way(), nullptr);
   const double w_s = sim.terminal_speeds()[0];
   const double d = stones[0].diameter, a = 0.5 * d, n = double(stones.size());

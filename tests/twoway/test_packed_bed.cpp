@@ -71,7 +71,7 @@ BedResult packed_bed(double U, const DragLaw& law, MapMode mode) {
   for (int f = 2; f < 6; ++f) fs.boundary.face[f] = fluid::FaceBc{fluid::BcType::slip};
   fs.time.fixed_dt = 5e-4;  // the tutorial's CFD step
   fs.pressure.tolerance = 1e-10;
-  OneWaySimulation sim(m, stones, rc, contact, tw);
+  Simulation sim(m, stones, rc, contact, tw);
   while (!sim.finished()) sim.advance_frame();
   const fluid::FluidSolver& s = sim.two_way()->solver();
   const fluid::Grid& g = s.grid();

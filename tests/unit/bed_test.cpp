@@ -83,7 +83,7 @@ TEST(Bed, OneWayStoneLandsOnTheSlopedPlaneWithItsSurfaceTouching) {
       "bed": {"type": "plane", "slope_deg": 20, "dip_direction_deg": 90},
       "stones": {"gradation": {"table": [{"diameter": 0.4, "count": 1}]}},
       "release": {"preset": "point", "position": [1, 3, 11]}})");
-  coupling::OneWaySimulation sim(make_one_way_model(s), make_stones(s), make_run_controls(s));
+  coupling::Simulation sim(make_one_way_model(s), make_stones(s), make_run_controls(s));
   while (!sim.finished()) sim.advance_frame();
   const auto& tr = sim.tracks()[0];
   ASSERT_EQ(tr.status, coupling::StoneStatus::landed);

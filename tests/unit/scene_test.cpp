@@ -204,7 +204,7 @@ TEST(Presets, GrabAboveWaterEntersAtFreeFallSpeed) {
   // Released at rest h above the surface, a stone enters at sqrt(2 g h) (air drag neglected).
   const Scene s = load_scene_text(kGrab);
   const auto stones = make_stones(s);
-  coupling::OneWaySimulation sim(make_one_way_model(s), stones, make_run_controls(s));
+  coupling::Simulation sim(make_one_way_model(s), stones, make_run_controls(s));
   while (!sim.finished()) sim.advance_frame();
   for (std::size_t i = 0; i < stones.size(); ++i) {
     const auto& tr = sim.tracks()[i];
