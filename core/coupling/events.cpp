@@ -25,11 +25,12 @@ void record_entry(StoneTrack& tr, const Vec3& x, const Vec3& v, double t) {
   tr.entry_velocity = v;
 }
 
-void record_landing(StoneTrack& tr, const Vec3& x, double t) {
+void record_landing(StoneTrack& tr, const Vec3& x, const Vec3& v, double t) {
   tr.status = StoneStatus::landed;
   tr.reached_bed = true;
   tr.landing_time = tr.rest_time = t;
   tr.landing_point = x;
+  tr.landing_velocity = v;
 }
 
 void record_exit(StoneTrack& tr, const Vec3& x, double t) {
@@ -45,9 +46,8 @@ void update_events(const Box2& domain, dem::Particles& p, const dem::DemState& s
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.active[i] == 0) continue;
     StoneTrack& tr = tracks[i];
-    // The DEM does not keep the velocity at the stamp: landing_velocity stays unset here.
     if (tr.status == StoneStatus::moving && std::isfinite(st.landing_time[i]))
-      record_landing(tr, st.landing_position[i], st.landing_time[i]);
+      record_landing(tr, st.landing_position[i], st.landing_velocity[i], st.landing_time[i]);
     if (!domain.contains(p.x[i])) {
       const Vec3 xe = exit_point(domain, p.x[i], p.v[i]);
       record_exit(tr, xe, t - (p.x[i] - xe).norm() / std::max(p.v[i].norm(), 1e-300));

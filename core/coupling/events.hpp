@@ -4,7 +4,8 @@
 //  - water entry: the centre crosses the surface (released under water: the release point);
 //  - landing: first contact with the bed, or with a stone that has landed (the deposit is part of
 //    the bed it builds). Point particles locate it on their path (one_way.cpp); the DEM stamps it
-//    inside its substeps, traced back to zero overlap (DemState::landing_time / position);
+//    inside its substeps, traced back to zero overlap (DemState::landing_time / position /
+//    velocity);
 //  - exit: the centre leaves the domain box; the DEM paths trace the exit point back along the
 //    velocity;
 //  - rest: a landed stone slower than its rest speed (1 % of its settling velocity, SPEC.md);
@@ -20,8 +21,8 @@ namespace riprap::coupling {
 
 /// Water entry at x with velocity v, time t (status and `submerged` are the caller's).
 void record_entry(StoneTrack& tr, const Vec3& x, const Vec3& v, double t);
-/// Landing (first contact) with the centre at x at time t; rest_time starts there.
-void record_landing(StoneTrack& tr, const Vec3& x, double t);
+/// Landing (first contact) with the centre at x and velocity v at time t; rest_time starts there.
+void record_landing(StoneTrack& tr, const Vec3& x, const Vec3& v, double t);
 /// Exit from the domain with the centre at x at time t.
 void record_exit(StoneTrack& tr, const Vec3& x, double t);
 

@@ -277,8 +277,7 @@ void advance_stone(const OneWayModel& m, FlowSource& flow, const LoadParams& q, 
         record_entry(tr, x, v, t);
         break;
       case Event::bed:
-        record_landing(tr, x, t);
-        tr.landing_velocity = v;
+        record_landing(tr, x, v, t);
         tr.at_rest = true;
         v.setZero();  // bed model "stop": no contact mechanics
         break;

@@ -64,6 +64,11 @@ void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& t
 
 void crush(DemState& st, Particles& p, double t, AdvanceStats& s) {
   for (const std::uint32_t i : st.to_crush) {
+    if (std::isnan(st.landing_time[i])) {  // squeezed onto the deposit: it stays in it
+      st.landing_time[i] = t;
+      st.landing_position[i] = p.x[i];
+      st.landing_velocity[i] = p.v[i];  // before it is frozen
+    }
     st.crushed[i] = 1;
     st.sleeping[i] = 1;  // frozen: never integrated, never in free flight
     st.still_time[i] = 0.0;
@@ -72,10 +77,6 @@ void crush(DemState& st, Particles& p, double t, AdvanceStats& s) {
     p.omega[i].setZero();
     st.force[i].setZero();
     st.torque[i].setZero();
-    if (std::isnan(st.landing_time[i])) {  // squeezed onto the deposit: it stays in it
-      st.landing_time[i] = t;
-      st.landing_position[i] = p.x[i];
-    }
     ++s.crushed;
   }
   const auto gone = [&](std::uint32_t i) { return st.crushed[i] != 0; };

@@ -175,6 +175,7 @@ void DemState::resize(const Particles& p) {
   if (pairs.offset.size() < n + 1)
     pairs.offset.resize(n + 1, pairs.offset.empty() ? 0 : pairs.offset.back());
   pairs.x_build.resize(n, Vec3::Zero());
+  landing_velocity.resize(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
 }
 
 void save(ArchiveWriter& ar, const ParticleLoad& l) {
@@ -193,6 +194,7 @@ void restore(ArchiveReader& ar, ParticleLoad& l) {
   ar.get(l.torque);
 }
 
+// Layout 5 (session 6): + landing_velocity.
 // Layout 4 (session 5): + crushed.
 // Layout 3 (session 4): + support_height (the deposit height reference).
 // Layout 2 (session 2): + sleeping, still_time, sleep_load (sleep state) and load_ref (lazy
@@ -215,7 +217,7 @@ void restore(ArchiveReader& ar, LoadRef& r) {
 }
 
 void save(ArchiveWriter& ar, const DemState& s) {
-  ar.begin("dem::DemState", 4);
+  ar.begin("dem::DemState", 5);
   save(ar, s.pairs);
   save(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -242,10 +244,11 @@ void save(ArchiveWriter& ar, const DemState& s) {
   ar.put_structs("dem::LoadRef", 1, s.load_ref);
   ar.put(s.support_height);
   ar.put(s.crushed);
+  ar.put(s.landing_velocity);
 }
 
 void restore(ArchiveReader& ar, DemState& s) {
-  ar.begin("dem::DemState", 4);
+  ar.begin("dem::DemState", 5);
   restore(ar, s.pairs);
   restore(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -272,6 +275,7 @@ void restore(ArchiveReader& ar, DemState& s) {
   ar.get_structs("dem::LoadRef", 1, s.load_ref);
   ar.get(s.support_height);
   ar.get(s.crushed);
+  ar.get(s.landing_velocity);
 }
 
 }  // namespace riprap::dem

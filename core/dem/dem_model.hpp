@@ -221,6 +221,10 @@ struct DemState {
   std::vector<double> slack;            ///< scratch: free-flight guarantee per particle [m]
   std::size_t contacts = 0;             ///< touching pairs + wall contacts at the last substep
   double t = 0.0;                       ///< current time [s]
+  /// Velocity at landing [m/s] (with landing_time): the velocity the stone approached with over
+  /// the substep in which the contact began (the one its landing position is traced back
+  /// along), before that contact's force acts; NaN until it lands.
+  std::vector<Vec3> landing_velocity;
 
   /// Grows every per-particle array to p.size() (new stones start without history).
   void resize(const Particles& p);

@@ -21,13 +21,16 @@ namespace {
 /// Stamps the landing of stone a at its first contact with the bed or with a landed stone: the
 /// contact began within the last step dt, so go back along the approach speed vn (> 0 closing)
 /// to zero overlap (linear in the step, so the stamp does not depend on where the substeps
-/// fall), at most dt. The stone counts as landed for others from the next contact pass on (so a
-/// landing never chains through a touching cluster within one pass, whatever the pair order).
+/// fall), at most dt; its velocity then is the one it approached with (p.v, before this
+/// contact's force acts). The stone counts as landed for others from the next contact pass on
+/// (so a landing never chains through a touching cluster within one pass, whatever the pair
+/// order).
 inline void stamp_landing(DemState& st, const Particles& p, std::uint32_t a, double overlap,
                           double vn, double dt, double t) {
   const double back = vn > 0.0 ? std::min(overlap / vn, dt) : 0.0;
   st.landing_time[a] = t - back;
   st.landing_position[a] = p.x[a] - back * p.v[a];
+  st.landing_velocity[a] = p.v[a];
   st.landed_now[a] = 1;
   st.new_landings.push_back(a);
 }

@@ -66,6 +66,7 @@ OrderedJson stone_json(const coupling::RunView& view, std::size_t i, ClassAcc& a
   const bool reached = tr.reached_bed;  // also a stone that landed and then rolled out
   s["landing_time"] = reached ? OrderedJson(tr.landing_time) : OrderedJson(nullptr);
   s["landing_point"] = reached ? vec(tr.landing_point) : OrderedJson(nullptr);
+  s["landing_velocity"] = reached ? vec(tr.landing_velocity) : OrderedJson(nullptr);
   if (reached && tr.entered) {
     const Vec3 d = tr.landing_point - tr.entry_point;
     const double settling = tr.landing_time - tr.entry_time;

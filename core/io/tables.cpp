@@ -35,6 +35,7 @@ const std::vector<Field>& known_fields() {
       {"water_entry_velocity", "m/s", Shape::vector},
       {"landing_time", "s", Shape::scalar},
       {"landing_point", "m", Shape::vector},
+      {"landing_velocity", "m/s", Shape::vector},
       {"settling_time", "s", Shape::scalar},
       {"rest_time", "s", Shape::scalar},
       {"drift_x", "m", Shape::scalar},

@@ -139,6 +139,46 @@ TEST(CheckpointState, DemWithContactHistoriesContinuesBitIdentical) {
   check_round_trip(dem_overrides(), 30);
 }
 
+namespace {
+
+/// The bytes of `saved` with the version that follows the tag `tag` set to `version`.
+std::string with_version(std::string saved, const std::string& tag, std::uint32_t version) {
+  const std::size_t at = saved.find(tag);
+  EXPECT_NE(at, std::string::npos) << tag;
+  if (at != std::string::npos)
+    std::memcpy(saved.data() + at + tag.size(), &version, sizeof version);
+  return saved;
+}
+
+}  // namespace
+
+// A checkpoint of an older layout is refused by name, never misread: the simulation's own tag
+// (coupling::OneWaySimulation v2 before the rename) and the DEM state (v4 before the landing
+// velocity).
+TEST(CheckpointState, OlderLayoutsAreRefusedByName) {
+  Sim a = make_sim(dem_overrides());
+  a.sim->advance_frame();
+  const std::string saved = state_of(*a.sim);
+  const auto refused = [&](const std::string& bytes, const std::string& expected) {
+    Sim b = make_sim(dem_overrides());
+    ArchiveReader ar(bytes);
+    try {
+      b.sim->restore_state(ar, a.sim->frames());
+      ADD_FAILURE() << "accepted a checkpoint of an older layout (" << expected << ")";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  ArchiveWriter old;
+  old.begin("coupling::OneWaySimulation", 2);
+  const std::size_t head =
+      sizeof(std::uint64_t) + std::string("coupling::Simulation").size() + sizeof(std::uint32_t);
+  refused(old.bytes() + saved.substr(head),
+          "expected coupling::Simulation v3, found coupling::OneWaySimulation v2");
+  refused(with_version(saved, "dem::DemState", 4),
+          "expected dem::DemState v5, found dem::DemState v4");
+}
+
 TEST(CheckpointState, RestoreRefusesAnotherScene) {
   Sim a = make_sim(dem_overrides());
   a.sim->advance_frame();
