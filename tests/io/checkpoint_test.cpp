@@ -34,16 +34,16 @@ std::vector<std::string> dem_overrides() {
 
 struct Sim {
   scene::Scene sc;
-  std::unique_ptr<coupling::OneWaySimulation> sim;
+  std::unique_ptr<coupling::Simulation> sim;
 };
 
 Sim make_sim(const std::vector<std::string>& overrides) {
   Sim s;
   s.sc = scene::load_scene_file(kPaper, overrides);
   const auto stones = scene::make_stones(s.sc);
-  s.sim = std::make_unique<coupling::OneWaySimulation>(
-      scene::make_one_way_model(s.sc), stones, scene::make_run_controls(s.sc),
-      scene::make_contact_setup(s.sc, stones.size()));
+  s.sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(s.sc), stones,
+                                                 scene::make_run_controls(s.sc),
+                                                 scene::make_contact_setup(s.sc, stones.size()));
   return s;
 }
 
@@ -58,7 +58,7 @@ bool same_frame(const coupling::Frame& a, const coupling::Frame& b) {
          a.status == b.status;
 }
 
-std::string state_of(const coupling::OneWaySimulation& sim) {
+std::string state_of(const coupling::Simulation& sim) {
   ArchiveWriter ar;
   sim.save_state(ar);
   return ar.bytes();
@@ -139,6 +139,46 @@ TEST(CheckpointState, DemWithContactHistoriesContinuesBitIdentical) {
   check_round_trip(dem_overrides(), 30);
 }
 
+namespace {
+
+/// The bytes of `saved` with the version that follows the tag `tag` set to `version`.
+std::string with_version(std::string saved, const std::string& tag, std::uint32_t version) {
+  const std::size_t at = saved.find(tag);
+  EXPECT_NE(at, std::string::npos) << tag;
+  if (at != std::string::npos)
+    std::memcpy(saved.data() + at + tag.size(), &version, sizeof version);
+  return saved;
+}
+
+}  // namespace
+
+// A checkpoint of an older layout is refused by name, never misread: the simulation's own tag
+// (coupling::OneWaySimulation v2 before the rename) and the DEM state (v4 before the landing
+// velocity).
+TEST(CheckpointState, OlderLayoutsAreRefusedByName) {
+  Sim a = make_sim(dem_overrides());
+  a.sim->advance_frame();
+  const std::string saved = state_of(*a.sim);
+  const auto refused = [&](const std::string& bytes, const std::string& expected) {
+    Sim b = make_sim(dem_overrides());
+    ArchiveReader ar(bytes);
+    try {
+      b.sim->restore_state(ar, a.sim->frames());
+      ADD_FAILURE() << "accepted a checkpoint of an older layout (" << expected << ")";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  ArchiveWriter old;
+  old.begin("coupling::OneWaySimulation", 2);
+  const std::size_t head =
+      sizeof(std::uint64_t) + std::string("coupling::Simulation").size() + sizeof(std::uint32_t);
+  refused(old.bytes() + saved.substr(head),
+          "expected coupling::Simulation v3, found coupling::OneWaySimulation v2");
+  refused(with_version(saved, "dem::DemState", 4),
+          "expected dem::DemState v5, found dem::DemState v4");
+}
+
 TEST(CheckpointState, RestoreRefusesAnotherScene) {
   Sim a = make_sim(dem_overrides());
   a.sim->advance_frame();
@@ -157,7 +197,7 @@ TEST(CheckpointFiles, KeepsTwoAndFallsBackWhenTheNewestIsCutShortOrDamaged) {
     for (int k = 0; k < 3; ++k) {
       s.sim->advance_frame();
       EXPECT_TRUE(ck.due(s.sim->frames().size()));
-      ck.write(s.sc, *s.sim, {1.0, 2.0, 3.0}, 0.5);
+      ck.write(s.sc, s.sim->view(), {1.0, 2.0, 3.0}, 0.5);
       EXPECT_FALSE(ck.due(s.sim->frames().size()));
       states.push_back(state_of(*s.sim));
     }
@@ -231,7 +271,7 @@ TEST(CheckpointFiles, ResumedCheckpointerCutsTheLogBackAndContinuesTheSequence) 
     io::Checkpointer ck(dir, io::parse_checkpoint_every("2frames"));
     for (int k = 0; k < 4; ++k) {
       s.sim->advance_frame();
-      if (ck.due(s.sim->frames().size())) ck.write(s.sc, *s.sim, {}, 0.0);
+      if (ck.due(s.sim->frames().size())) ck.write(s.sc, s.sim->view(), {}, 0.0);
     }
   }
   const fs::path log = dir / "checkpoint" / "frames.rrfl";
@@ -246,7 +286,7 @@ TEST(CheckpointFiles, ResumedCheckpointerCutsTheLogBackAndContinuesTheSequence) 
     s.sim->advance_frame();
     s.sim->advance_frame();
     ASSERT_TRUE(ck.due(s.sim->frames().size()));
-    EXPECT_EQ(ck.write(s.sc, *s.sim, {}, 0.0).filename(), "checkpoint_000003.rrck");
+    EXPECT_EQ(ck.write(s.sc, s.sim->view(), {}, 0.0).filename(), "checkpoint_000003.rrck");
   }
   const io::LoadedCheckpoint c = io::load_checkpoint(dir);
   EXPECT_EQ(c.sequence, 3u);

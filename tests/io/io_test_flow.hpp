@@ -68,9 +68,9 @@ inline FlowRun make_flow_run(const std::string& tag,
                              const std::vector<std::string>& overrides = {}) {
   FlowRun r;
   r.run.scene = scene::load_scene_text(kSceneText, overrides);
-  r.run.sim = std::make_unique<coupling::OneWaySimulation>(scene::make_one_way_model(r.run.scene),
-                                                           scene::make_stones(r.run.scene),
-                                                           scene::make_run_controls(r.run.scene));
+  r.run.sim = std::make_unique<coupling::Simulation>(scene::make_one_way_model(r.run.scene),
+                                                     scene::make_stones(r.run.scene),
+                                                     scene::make_run_controls(r.run.scene));
   // Stream as the run command does: the writer reads frames and snapshots as they are recorded.
   r.run.dir = std::filesystem::temp_directory_path() /
               ("riprap_io_" + tag + "_" + std::to_string(::getpid()));
@@ -83,7 +83,8 @@ inline FlowRun make_flow_run(const std::string& tag,
     if (k >= r.flows.size() || (k < released && k + 1 != r.flows.size())) return nullptr;
     return &r.flows[k];
   };
-  io::RunFileWriter w(r.run.dir, r.run.scene, *r.run.sim, io::RunFileWriter::Start::fresh, source);
+  io::RunFileWriter w(r.run.dir, r.run.scene, r.run.sim->view(), io::RunFileWriter::Start::fresh,
+                      source);
   while (!r.run.sim->finished()) {
     r.run.sim->advance_frame();
     while (r.flows.size() < r.run.sim->frames().size())

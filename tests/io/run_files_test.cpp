@@ -42,11 +42,10 @@ TEST(RunFiles, StreamingWritesTheSameFilesAsAfterTheRun) {
   io_test::Run after = io_test::make_run("after");  // write_run_files after the run
   const fs::path dir = after.dir.string() + "_streamed";
   fs::remove_all(dir);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(after.scene),
-                                 scene::make_stones(after.scene),
-                                 scene::make_run_controls(after.scene));
+  coupling::Simulation sim(scene::make_one_way_model(after.scene), scene::make_stones(after.scene),
+                           scene::make_run_controls(after.scene));
   {
-    io::RunFileWriter w(dir, after.scene, sim);
+    io::RunFileWriter w(dir, after.scene, sim.view());
     while (!sim.finished()) {
       sim.advance_frame();
       w.write_new_frames();
@@ -78,13 +77,13 @@ TEST(RunFiles, StreamingWritesTheSameFilesAsAfterTheRun) {
 
 TEST(RunFiles, AnUnfinishedWriterLeavesNothingPassingAsComplete) {
   const scene::Scene sc = scene::load_scene_text(io_test::kSceneText);
-  coupling::OneWaySimulation sim(scene::make_one_way_model(sc), scene::make_stones(sc),
-                                 scene::make_run_controls(sc));
+  coupling::Simulation sim(scene::make_one_way_model(sc), scene::make_stones(sc),
+                           scene::make_run_controls(sc));
   const fs::path dir =
       fs::temp_directory_path() / ("riprap_io_unfinished_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   {
-    io::RunFileWriter w(dir, sc, sim);
+    io::RunFileWriter w(dir, sc, sim.view());
     for (int k = 0; k < 3; ++k) {
       sim.advance_frame();
       w.write_new_frames();
@@ -103,12 +102,12 @@ TEST(RunFiles, ANewRunClearsTheOutputsOfAnEarlierOne) {
   const fs::path stale = r.dir / "vtk" / io::stones_frame_name(99999);
   std::ofstream(stale) << "old";
   std::ofstream(r.dir / "vtk" / "notes.txt") << "the user's";
-  io::write_run_files(r.dir, r.scene, *r.sim);
+  io::write_run_files(r.dir, r.scene, r.sim->view());
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_TRUE(fs::exists(r.dir / "vtk" / "notes.txt"));  // only riprap's own names go
   EXPECT_TRUE(fs::exists(r.dir / "results.h5"));
   r.scene.output.hdf5 = false;
-  io::write_run_files(r.dir, r.scene, *r.sim);
+  io::write_run_files(r.dir, r.scene, r.sim->view());
   EXPECT_FALSE(fs::exists(r.dir / "results.h5")) << "a results.h5 of an earlier run was kept";
   fs::remove_all(r.dir);
 }
