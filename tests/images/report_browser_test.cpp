@@ -95,7 +95,9 @@ std::string tag_balance(const std::string& html) {
   return stack.empty() ? "" : "unclosed <" + stack.back() + ">";
 }
 
-// Each test runs the sample into a folder of its own (ctest runs the tests in parallel).
+// Each test runs the sample into a folder of its own (ctest runs the tests in parallel). Pinned
+// to one-way: these tests check the one-way report (its 8 figures); auto runs the sample two-way
+// since the cloud criterion asks for it, and the two-way report is FlowReport's (tests/images).
 class Report : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -103,8 +105,9 @@ class Report : public ::testing::Test {
     dir_ = kArtifacts / (std::string("report-") +
                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
-    rc_ = run(std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
-              "/samples/paper-2.00.json --out " + dir_.string() + " -q");
+    rc_ =
+        run(std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
+            "/samples/paper-2.00.json --set fluid.coupling=one_way --out " + dir_.string() + " -q");
   }
   fs::path dir_;
   int rc_ = -1;

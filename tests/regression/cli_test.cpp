@@ -121,7 +121,12 @@ Json run_sample(const std::string& sample, const fs::path& out, const std::strin
 
 TEST(Cli, SameSceneAndSeedGiveIdenticalSummary) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
-  Json ja = run_sample("paper-2.00.json", a), jb = run_sample("paper-2.00.json", b);
+  // Pinned to one-way: two-way summaries hold wall seconds outside "wall_time"
+  // (run.fidelity.two_way.wall_seconds_*, landing_shift.one_way_wall_time_s), and two two-way
+  // runs would add 40 s to the suite; Determinism (tests/stress) runs the sample two-way.
+  const std::string one_way = "--set fluid.coupling=one_way";
+  Json ja = run_sample("paper-2.00.json", a, one_way),
+       jb = run_sample("paper-2.00.json", b, one_way);
   ASSERT_TRUE(ja.contains("wall_time"));
   ja.erase("wall_time");  // the one place that holds wall-clock figures
   jb.erase("wall_time");
@@ -134,9 +139,12 @@ TEST(Cli, SameSceneAndSeedGiveIdenticalSummary) {
 }
 
 TEST(Cli, PaperSampleReproducesTheStudysTrends) {
-  // The sample runs with contacts ("contact.model": "auto" picks hertz_mindlin for a group).
+  // The sample runs with contacts ("contact.model": "auto" picks hertz_mindlin for a group),
+  // pinned to one-way: the drift band below is the one-way physics of single stones in the
+  // prescribed current (auto runs this sample two-way; two-way's shift: TwoWayRun,
+  // tests/regression).
   const fs::path out = scratch("paper");
-  const Json s = run_sample("paper-2.00.json", out);
+  const Json s = run_sample("paper-2.00.json", out, "--set fluid.coupling=one_way");
   EXPECT_EQ(s["run"]["stones"], 277);
   EXPECT_EQ(s["run"]["landed"].get<int>() + s["run"]["exited"].get<int>(), 277);
   EXPECT_LE(s["run"]["exited"].get<int>(), 3);  // landed stones stay (bed layer, rolling friction)

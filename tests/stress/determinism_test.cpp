@@ -1,10 +1,9 @@
 // Determinism (issue 15): the same scene and seed give identical results with 1 and 2 OpenMP
-// threads (OMP_NUM_THREADS), bit for bit: summary.json outside "wall_time" and every dataset of
-// results.h5. Today the run loop (one-way coupling and the DEM) has no threaded code; the grid
-// solver's loops do, and there 1 and 2 threads differ within the solver tolerances (red-black
-// instead of lexicographic Gauss-Seidel, and OpenMP reductions, see core/fluid/parallel.hpp),
-// bounded by FluidKernels.TwoThreadsMatchOneThread (tests/fluid). When the grid solver joins the
-// run loop, this test says whether that difference reaches the results (docs/outputs.md).
+// threads (OMP_NUM_THREADS), bit for bit: summary.json outside its wall-clock fields and every
+// dataset of results.h5. The paper sample runs two-way (fluid.coupling auto), so the grid
+// solver's threaded loops are in the run loop: their arithmetic depends on the loop size only,
+// not on the thread count (core/fluid/parallel.hpp), and the thread count per step is chosen from
+// wall times (core/fluid/thread_team.hpp) without touching a result.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <unistd.h>
@@ -73,7 +72,8 @@ Datasets read_datasets(const fs::path& file) {
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
-  // The paper sample at 2.00 m/s: 277 stones, contacts, sleeping, a current with a bed layer.
+  // The paper sample at 2.00 m/s: 277 stones, contacts, sleeping, a current with a bed layer,
+  // two-way on the 55 x 22 x 33 grid (above kParallelMinNodes: the threaded loops run).
   const fs::path base = fs::temp_directory_path() / ("riprap_det_" + std::to_string(getpid()));
   fs::remove_all(base);
   std::array<Json, 2> summary;
@@ -84,6 +84,12 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     ASSERT_EQ(run_with_threads(t, out, output), 0) << output;
     summary[t - 1] = Json::parse(slurp(out / "summary.json"));
     summary[t - 1].erase("wall_time");
+    // wall-clock seconds outside "wall_time" (two-way summaries; docs/outputs.md)
+    Json& fid = summary[t - 1]["run"]["fidelity"];
+    ASSERT_EQ(fid["coupling"], "two_way") << "auto no longer runs the sample two-way";
+    fid["two_way"].erase("wall_seconds_fluid");
+    fid["two_way"].erase("wall_seconds_dem");
+    summary[t - 1]["landing_shift"].erase("one_way_wall_time_s");
     h5[t - 1] = read_datasets(out / "results.h5");
   }
   EXPECT_EQ(summary[0].dump(1), summary[1].dump(1));
