@@ -99,11 +99,14 @@ std::string tag_balance(const std::string& html) {
 
 // The tests share one run of the sample (shared_run.hpp: the first to start runs it, the others
 // wait and read it); a test that changes files works on its own copy, named after the test.
+// Pinned to one-way: these tests check the one-way report (its 8 figures); auto runs the sample
+// two-way since the cloud criterion asks for it, and the two-way report is FlowReport's.
 class Report : public ::testing::Test {
  protected:
   void SetUp() override {
     run_ = riprap::test::shared_run(kArtifacts, "report-paper-2.00",
-                                    std::string(RIPRAP_SOURCE_DIR) + "/samples/paper-2.00.json");
+                                    std::string(RIPRAP_SOURCE_DIR) + "/samples/paper-2.00.json",
+                                    "--set fluid.coupling=one_way");
     rc_ = run_.result.code;
     dir_ = run_.dir;
   }
