@@ -172,11 +172,13 @@ TEST_F(Report, SeveralRunsGiveAComparison) {
   dir_ = own_copy();  // `report A B --out C` rebuilds A's own report too
   const fs::path slow = dir_.string() + "-speed-1.0";
   fs::remove_all(slow);
-  ASSERT_EQ(run(std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
-                "/samples/paper-2.00.json --set current.mean_speed=1.0 --set output.vtk=false "
-                "--set output.report=false -q --out " +
-                slow.string()),
-            0);
+  ASSERT_EQ(
+      run(std::string(RIPRAP_BINARY) + " run " + RIPRAP_SOURCE_DIR +
+          "/samples/paper-2.00.json --set current.mean_speed=1.0 --set fluid.coupling=one_way "
+          "--set output.vtk=false "
+          "--set output.report=false -q --out " +
+          slow.string()),
+      0);
   const fs::path cmp = dir_.string() + "-comparison";
   fs::remove_all(cmp);
   ASSERT_EQ(run(std::string(RIPRAP_BINARY) + " report " + dir_.string() + " " + slow.string() +

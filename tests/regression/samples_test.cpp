@@ -42,6 +42,10 @@ TEST(Samples, EverySampleRunsAtSmokeSizeAndPassesItsChecks) {
     for (const auto& o : check.value("smoke", Json::array()))
       args += " --set " + o.get<std::string>();
     args += " --set output.vtk=false --set output.hdf5=false --set output.report=false";
+    // The default sample (scripts/run-sample) runs as a user runs it: fluid.coupling auto, which
+    // picks two-way there. The others run one-way here, to keep the suite short (their auto
+    // choice is AutoCoupling's, tests/twoway; a two-way smoke run of each took 175 s in all).
+    if (sample.stem() != "paper-2.00") args += " --set fluid.coupling=one_way";
     const fs::path out = fs::temp_directory_path() /
                          ("riprap_sample_" + sample.stem().string() + std::to_string(getpid()));
     fs::remove_all(out);

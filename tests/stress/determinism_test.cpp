@@ -1,6 +1,6 @@
 // Determinism (issue 15): the same scene and seed give identical results with 1 and 2 OpenMP
 // threads (OMP_NUM_THREADS), bit for bit: summary.json outside its wall-clock fields and every
-// dataset of results.h5. The paper sample runs two-way (fluid.coupling auto), so the grid
+// dataset of results.h5. The paper sample runs two-way (--set fluid.coupling=two_way), so the grid
 // solver's threaded loops are in the run loop: their arithmetic depends on the loop size only,
 // not on the thread count (core/fluid/parallel.hpp), and the thread count per step is chosen from
 // wall times (core/fluid/thread_team.hpp) without touching a result.
@@ -26,10 +26,10 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 int run_with_threads(int threads, const fs::path& out, std::string& output) {
-  const auto r = riprap::test::run_command("OMP_NUM_THREADS=" + std::to_string(threads) + " " +
-                                           std::string(RIPRAP_BINARY) + " run " +
-                                           RIPRAP_SOURCE_DIR + "/samples/paper-2.00.json --out " +
-                                           out.string() + " --quiet --set output.report=false");
+  const auto r = riprap::test::run_command(
+      "OMP_NUM_THREADS=" + std::to_string(threads) + " " + std::string(RIPRAP_BINARY) + " run " +
+      RIPRAP_SOURCE_DIR + "/samples/paper-2.00.json --out " + out.string() +
+      " --quiet --set output.report=false --set fluid.coupling=two_way");
   output += r.output;
   return r.code;
 }
@@ -86,7 +86,7 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     summary[t - 1].erase("wall_time");
     // wall-clock seconds outside "wall_time" (two-way summaries; docs/outputs.md)
     Json& fid = summary[t - 1]["run"]["fidelity"];
-    ASSERT_EQ(fid["coupling"], "two_way") << "auto no longer runs the sample two-way";
+    ASSERT_EQ(fid["coupling"], "two_way");
     fid["two_way"].erase("wall_seconds_fluid");
     fid["two_way"].erase("wall_seconds_dem");
     summary[t - 1]["landing_shift"].erase("one_way_wall_time_s");
