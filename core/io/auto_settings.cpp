@@ -39,41 +39,39 @@ constexpr const char* kPoints =
     "point particles on samples/paper-2.00.json missed the contact reference by 13.11 % on "
     "class mean drift (no collisions), at any relaxation fraction from 0.01 to 0.2";
 
-// Evidence of the two-way tier: bench_ladder --two-way on samples/paper-2.00.json, page
-// bench/ladder/results/paper-2.00-two-way/ladder.html (ladder.json beside it; docs/dem.md "The
-// two-way tier"). Times are CPU time (one thread) less the one-way companion each two-way run
-// includes. Reference: cell 0.5 x auto (0.2258 m asked, 0.2252 m on the grid) and dt_max
-// 0.00625 s: 494.2 s; the same cell at dt_max 0.0125 s: 0.85 % / 0.89 % (mean drift x / mean
-// settling time). Cell 2 d50 = 0.4515 m at dt_max 0.05 s (auto until this ladder): 9.7 s (0.020),
-// 1.53 % / 3.78 %; at dt_max 0.025 s (auto now): 12.7 s (0.026), 1.88 % / 1.09 %.
-// Cells 0.5, 0.7, 1.41, 2 x auto at dt_max 0.05 s: 2.16 / 2.99, 1.82 / 3.15, 2.54 / 2.31,
-// 5.13 / 1.52 %. dt_max 0.1, 0.025, 0.0125 s at the auto cell: 1.29 / 3.75, 1.88 / 1.09 (12.7 s,
-// 0.026), 2.71 / 1.33 %. Oseen: 2.34 / 4.13 %. Centre-cell mapping: stopped by the overlap
-// guard at the auto cell; at 2 x, 7.24 % from its kernel twin. Seed 2: 7.47 / 5.79 %. One-way
-// with contacts: 57.48 / 47.68 %. Every number in the strings below is one of that page.
+// Evidence of the two-way tier: bench_ladder --two-way on samples/paper-2.00.json at commit
+// 92bbc9f, page bench/ladder/results/paper-2.00-two-way/ladder.html (ladder.json beside it;
+// docs/dem.md "The two-way tier"). Times are CPU time (one thread) less the one-way companion
+// each two-way run includes. Reference: cell 0.5 x auto (0.2252 m on the grid) and dt_max
+// 0.00625 s: 504.8 s; the same cell at dt_max 0.0125 s: 0.78 % / 0.77 % (mean drift x / mean
+// settling time). Auto (cell 2 d50 = 0.4545 m, dt_max 0.025 s): 14.3 s (0.028), 1.90 % / 0.98 %.
+// Cells 0.5, 0.7, 1.41, 2 x auto: 2.23 / 2.75, 1.49 / 2.30, 5.10 / 2.11, 7.69 / 3.41 %. dt_max
+// 0.1, 0.05, 0.0125 s at the auto cell: 1.39 / 3.89, 1.42 / 3.49, 3.35 / 1.96 %. Oseen: 1.32 /
+// 1.84 %. Centre-cell mapping: stopped by the overlap guard at the auto cell; at 2 x, 9.93 %
+// from its kernel twin. Seed 2: 4.35 / 3.67 %. One-way with contacts: 57.62 / 47.73 %. Every
+// number in the strings below is one of that page.
 constexpr const char* kTwoWayLadder =
     "bench_ladder --two-way, samples/paper-2.00.json (277 stones), against the two-way "
-    "reference (cell 0.5 x auto, dt_max 0.00625 s; 494.2 s of CPU time; at twice its step it "
-    "moves by 0.85 % on mean drift x and 0.89 % on mean settling time): ";
+    "reference (cell 0.5 x auto, dt_max 0.00625 s; 504.8 s of CPU time; at twice its step it "
+    "moves by 0.78 % on mean drift x and 0.77 % on mean settling time): ";
 constexpr const char* kCellSize =
-    "the automatic cell (2 d50 = 0.45 m there) at dt_max 0.025 s was 1.88 % off on mean drift x "
-    "and 1.09 % on mean settling time, within the 2 % target, at 0.026 of the reference's CPU "
-    "time (12.7 s); at dt_max 0.05 s every cell from 0.5 to 1 x is 3.0-3.8 % off on settling "
-    "time (the step's error) and on mean drift 0.5 to 1.41 x are 1.5-2.5 % off and 2 x 5.13 %: "
-    "finer cells gain nothing and the rule max(2 d50, (V_box / 60000)^(1/3)) stays "
-    "(docs/dem.md \"The two-way tier\")";
+    "the automatic cell (2 d50 = 0.45 m there) was 1.90 % off on mean drift x and 0.98 % on "
+    "mean settling time, within the 2 % target, at 0.028 of the reference's CPU time (14.3 s); "
+    "0.7 x: 1.49 % and 2.30 % at 2.6 x the time, 0.5 x: 2.23 % and 2.75 %, 1.41 x: 5.10 %, 2 x: "
+    "7.69 % on mean drift: the rule max(2 d50, (V_box / 60000)^(1/3)) stays (docs/dem.md \"The "
+    "two-way tier\")";
 constexpr const char* kDtMax =
-    "default 0.025 s (the step is min(CFL 0.8, dt_max)): within the 2 % target on both (1.88 % "
-    "on mean drift x, 1.09 % on mean settling time) at 0.026 of the reference's CPU time; 0.05 s "
-    "(the default before this ladder): 1.53 % and 3.78 %, outside it; 0.0125 s: 2.71 % and "
-    "1.33 %; 0.1 s: 1.29 % and 3.75 %";
+    "default 0.025 s (the step is min(CFL 0.8, dt_max)): within the 2 % target on both (1.90 % "
+    "on mean drift x, 0.98 % on mean settling time) at 0.028 of the reference's CPU time; 0.05 s "
+    "(the default before this ladder): 1.42 % and 3.49 %, outside it; 0.0125 s: 3.35 % and "
+    "1.96 %; 0.1 s: 1.39 % and 3.89 %";
 constexpr const char* kMapping =
     "default kernel (a stone-sized Gaussian); the centre-cell mapping at the automatic cell "
-    "(cell / d50 = 2) was stopped by the overlap guard, and at 2 x the cell it landed 7.24 % "
+    "(cell / d50 = 2) was stopped by the overlap guard, and at 2 x the cell it landed 9.93 % "
     "from the kernel mapping on mean drift x";
 constexpr const char* kSlip =
-    "default none; oseen: 2.34 % on mean drift x and 4.13 % on mean settling time, no closer "
-    "than none (1.53 % and 3.78 %) at the same cost";
+    "default none; oseen: 1.32 % on mean drift x and 1.84 % on mean settling time, within the "
+    "target as none is (1.90 % and 0.98 %) at the same cost, so the ladder does not ask for it";
 
 OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std::string& why) {
   return {{"key", key}, {"value", std::move(value)}, {"automatic", automatic}, {"why", why}};
@@ -83,9 +81,9 @@ OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std:
 
 const char* const kTwoWayEvidence =
     "bench_ladder --two-way, samples/paper-2.00.json (277 stones): one-way with contacts landed "
-    "57.48 % from the two-way reference on class mean drift x and 47.68 % on mean settling time "
-    "(another packing of the same load: 7.47 % and 5.79 %; two-way with the automatic grid and "
-    "step: 1.88 % and 1.09 %)";
+    "57.62 % from the two-way reference on class mean drift x and 47.73 % on mean settling time "
+    "(another packing of the same load: 4.35 % and 3.67 %; two-way with the automatic grid and "
+    "step: 1.90 % and 0.98 %)";
 
 OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_way) {
   const auto& t = sc.contact.dem.time;
