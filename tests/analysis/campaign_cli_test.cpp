@@ -136,15 +136,21 @@ TEST(Campaign, SuggestedNextThrowRaisesCoverage) {
     loads.push_back(t["load_requested"]);
   }
   points.push_back(next["release"]);
-  loads.push_back(next["load_mass"]);
-  scene["campaign"] = {{"pattern", "list"}, {"points", points}, {"load_mass", loads}};
   const fs::path d = scratch("next");
-  { std::ofstream(d / "next.json") << scene.dump(2); }
-  const Result r = sh("run " + (d / "next.json").string() + " --out " + (d / "run").string() +
-                      " --set output.report=false --set output.hdf5=false -q");
-  ASSERT_EQ(r.code, 0) << r.output;
-  const Json run2 = read_json(d / "run" / "summary.json");
-  const Json& c2 = run2["run"]["campaign"];
+  // Runs the ten throws plus the suggestion with its load times `factor`.
+  const auto run_eleven = [&](double factor, const std::string& name) {
+    Json l = loads;
+    l.push_back(factor * next["load_mass"].get<double>());
+    scene["campaign"] = {{"pattern", "list"}, {"points", points}, {"load_mass", l}};
+    { std::ofstream(d / (name + ".json")) << scene.dump(2); }
+    const Result r = sh("run " + (d / (name + ".json")).string() + " --out " + (d / name).string() +
+                        " --set output.report=false --set output.hdf5=false -q");
+    EXPECT_EQ(r.code, 0) << r.output;
+    return read_json(d / name / "summary.json");
+  };
+  const Json suggested = run_eleven(1.0, "run");
+  Json run2 = suggested;
+  const Json& c2 = suggested["run"]["campaign"];
   ASSERT_EQ(c2["throws"].size(), 11u);
   // Adding a throw changes nothing before it opens: the first ten throws' layers and landings
   // are bit for bit the ten-throw run's, although the new throw's load (a different sample of
@@ -154,13 +160,23 @@ TEST(Campaign, SuggestedNextThrowRaisesCoverage) {
   double d_max10 = 0.0, d_max11 = 0.0;
   std::size_t n10 = s["stones"].size();
   for (const auto& st : s["stones"]) d_max10 = std::max(d_max10, st["diameter"].get<double>());
-  for (const auto& st : run2["stones"]) d_max11 = std::max(d_max11, st["diameter"].get<double>());
-  std::printf("largest stone: ten throws %.4f m, with the eleventh %.4f m\n", d_max10, d_max11);
+  // The case this guards needs an eleventh throw holding a larger stone. Whether the suggested
+  // load draws one is chance (its sample of the gradation); a larger load of the same throw
+  // draws more stones, so try 1.5, 2 and 3 times it (the hold takes about 57 t) until one does.
+  for (const double factor : {1.0, 1.5, 2.0, 3.0}) {
+    if (factor > 1.0) run2 = run_eleven(factor, "run-x" + std::to_string(int(10 * factor)));
+    d_max11 = 0.0;
+    for (const auto& st : run2["stones"]) d_max11 = std::max(d_max11, st["diameter"].get<double>());
+    std::printf("largest stone: ten throws %.4f m, with the eleventh (load x %.1f) %.4f m\n",
+                d_max10, factor, d_max11);
+    if (d_max11 > d_max10) break;
+  }
   ASSERT_GT(d_max11, d_max10);  // the case this guards: the new throw holds a larger stone
+  const Json& c11 = run2["run"]["campaign"];
   // (Throw 10's own layer is taken at the end of the ten-throw run but before the eleventh
   // opens in the other, so it is compared through its stones' landings only.)
   for (std::size_t k = 0; k < 9; ++k)
-    EXPECT_EQ(c2["throws"][k]["layer"].dump(), c["throws"][k]["layer"].dump()) << "throw " << k;
+    EXPECT_EQ(c11["throws"][k]["layer"].dump(), c["throws"][k]["layer"].dump()) << "throw " << k;
   for (std::size_t i = 0; i < n10; ++i) {
     const Json &a = s["stones"][i], &b = run2["stones"][i];
     EXPECT_EQ(a["landing_point"].dump(), b["landing_point"].dump()) << "stone " << i;
