@@ -174,9 +174,10 @@ ClassLanding class_landing(const coupling::RunView& run) {
 /// A two-way run's one-way companion (issue 12): the same scene and stones with
 /// fluid.coupling = one_way, run to its end; per class the shift of the mean landing point and
 /// of the mean settling time, two-way minus one-way (summary.json "landing_shift"). `sentence`
-/// gets the range for the fidelity line of the report.
+/// gets the range for the fidelity line of the report, `companion_s` the companion's wall
+/// seconds (summary.json wall_time.one_way_companion_s).
 io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::RunView& two,
-                              std::string& sentence) {
+                              std::string& sentence, double& companion_s) {
   scene::Scene one_sc = sc;
   one_sc.fluid.coupling = coupling::CouplingRequest::one_way;
   const auto stones = scene::make_stones(one_sc);
@@ -226,7 +227,7 @@ io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::RunView& t
       "per size class: mean landing point (x, y) [m] and mean settling time (landing minus water "
       "entry) [s] of the stones that reached the bed, this two-way run and a one-way run of the "
       "same scene; shifts are two-way minus one-way";
-  j["one_way_wall_time_s"] = wall_seconds() - t0;
+  companion_s = wall_seconds() - t0;
   j["classes"] = std::move(classes);
   return j;
 }
@@ -251,7 +252,7 @@ void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
   io::OrderedJson shift;  // two-way: the landing shift per class against one-way
   if (g.sim.two_way()) {
     std::string sentence;
-    shift = landing_shift(g.sc, g.sim.view(), sentence);
+    shift = landing_shift(g.sc, g.sim.view(), sentence, facts.one_way_companion_s);
     facts.fidelity.reason += sentence;
   }
   // The report shows only the simulation's wall time, known here; summary.json is written
@@ -271,10 +272,8 @@ void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
   }
   facts.wall.output += wall_seconds() - t_out;
   facts.wall.total = total_now();
-  summary["wall_time"] = {{"total_s", facts.wall.total},
-                          {"simulation_s", facts.wall.simulation},
-                          {"output_s", facts.wall.output},
-                          {"checkpoint_s", checkpoint_s}};
+  facts.checkpoint_s = checkpoint_s;
+  summary["wall_time"] = io::wall_time_json(g.sim.view(), facts);
   io::write_tables(g.out, summary);  // stones.csv, classes.csv: the summary for spreadsheets
   io::write_text_atomic(g.out / "summary.json", summary.dump(2) + "\n");
   if (!report_error.empty()) {

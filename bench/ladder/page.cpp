@@ -262,9 +262,19 @@ Json ladder_json(const SceneFacts& f, const std::vector<Result>& rs) {
         r.summary["run"].contains("fidelity") && r.summary["run"]["fidelity"].contains("two_way")) {
       const auto& t = r.summary["run"]["fidelity"]["two_way"];
       Json g;
-      for (const char* k : {"cell_size", "grid_cells", "fluid_steps", "dt_min", "dt_max",
-                            "wall_seconds_fluid", "wall_seconds_dem"})
+      for (const char* k : {"cell_size", "grid_cells", "fluid_steps", "dt_min", "dt_max"})
         if (t.contains(k)) g[k] = t[k];
+      // wall seconds of the fluid and the DEM (summary.json wall_time; older summaries held
+      // them in run.fidelity.two_way as wall_seconds_fluid / wall_seconds_dem)
+      const auto& w = r.summary.contains("wall_time") ? r.summary["wall_time"] : Json::object();
+      for (const auto& [now, old] :
+           {std::pair{"fluid_s", "wall_seconds_fluid"}, std::pair{"dem_s", "wall_seconds_dem"}}) {
+        if (w.contains(now)) {
+          g[old] = w[now];
+        } else if (t.contains(old)) {
+          g[old] = t[old];
+        }
+      }
       q["two_way"] = g;
     }
     q["pareto"] = std::find(front.begin(), front.end(), i) != front.end();

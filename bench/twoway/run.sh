@@ -51,7 +51,7 @@ print(f"{s} two-way: wall {tb:.1f} s (simulation {b['wall_time']['simulation_s']
 print(f"  grid {tw.get('grid_cells')} cells of {tw.get('cell_size', [0])[0]:.3f} m; "
       f"{tw.get('fluid_steps')} fluid steps, dt {tw.get('dt_min', 0):.4f}-{tw.get('dt_max', 0):.4f} s; "
       f"{tw.get('pressure_iterations')} pressure iterations; wall fluid "
-      f"{tw.get('wall_seconds_fluid', 0):.1f} s, DEM {tw.get('wall_seconds_dem', 0):.1f} s; "
+      f"{b['wall_time'].get('fluid_s', 0):.1f} s, DEM {b['wall_time'].get('dem_s', 0):.1f} s; "
       f"audit max {tw.get('momentum_audit_max')}; sleeps {sl.get('fell_asleep')}, "
       f"wakes {sl.get('woken')}, asleep at end {sl.get('asleep_at_end')}")
 if "one_way" not in runs:

@@ -32,13 +32,14 @@ out, sizes = sys.argv[1], sys.argv[2:]
 xs, ys = [], []
 print("cell [m]  cells    fluid steps  p-iter/step  fluid wall [s]  per step [ms]  per cell-step [us]")
 for h in sizes:
-    tw = json.load(open(f"{out}/{h}/summary.json"))["run"]["fidelity"]["two_way"]
+    sm = json.load(open(f"{out}/{h}/summary.json"))
+    tw, wall_fluid = sm["run"]["fidelity"]["two_way"], sm["wall_time"]["fluid_s"]
     n = tw["grid_cells"][0] * tw["grid_cells"][1] * tw["grid_cells"][2]
     steps = tw["fluid_steps"]
-    per = tw["wall_seconds_fluid"] / steps
+    per = wall_fluid / steps
     xs.append(math.log(n)); ys.append(math.log(per))
     print(f"{float(h):7.3f}  {n:7d}  {steps:11d}  {tw['pressure_iterations'] / steps:11.1f}  "
-          f"{tw['wall_seconds_fluid']:14.2f}  {1e3 * per:13.2f}  {1e6 * per / n:18.3f}")
+          f"{wall_fluid:14.2f}  {1e3 * per:13.2f}  {1e6 * per / n:18.3f}")
 m = len(xs); mx = sum(xs) / m; my = sum(ys) / m
 p = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
 print(f"fitted exponent: fluid wall per step ~ cells^{p:.2f} (baseline 1.00: linear)")

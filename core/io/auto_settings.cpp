@@ -77,6 +77,13 @@ OrderedJson entry(const char* key, OrderedJson value, bool automatic, const std:
   return {{"key", key}, {"value", std::move(value)}, {"automatic", automatic}, {"why", why}};
 }
 
+/// A setting whose automatic choice is its default: automatic unless the scene gave the key.
+OrderedJson defaulted(const scene::Scene& sc, const char* key, OrderedJson value,
+                      const std::string& why) {
+  const bool automatic = !sc.gave(key);
+  return entry(key, std::move(value), automatic, automatic ? why : "set by the scene; " + why);
+}
+
 }  // namespace
 
 const char* const kTwoWayEvidence =
@@ -105,17 +112,19 @@ OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_w
         auto_step,
         auto_step ? "within target; " + evidence + kDemStep
                   : std::string("set by the scene (fixed contact step)")));
-    settings.push_back(entry("/time/dem_load_tolerance", t.load_tolerance, true,
-                             "default 0.01; " + evidence + kLoadTolerance));
-    settings.push_back(entry("/time/outer_step", sc.time.outer_step, true,
-                             "default 0.01 s; " + evidence + kOuterStep));
-    settings.push_back(entry("/contact/sleep", sc.contact.dem.sleep.enabled, true,
-                             "default true: resting stones take no steps; " + evidence + kSleep));
+    settings.push_back(defaulted(sc, "/time/dem_load_tolerance", t.load_tolerance,
+                                 "default 0.01; " + evidence + kLoadTolerance));
+    settings.push_back(defaulted(sc, "/time/outer_step", sc.time.outer_step,
+                                 "default 0.01 s; " + evidence + kOuterStep));
+    settings.push_back(
+        defaulted(sc, "/contact/sleep", sc.contact.dem.sleep.enabled,
+                  "default true: resting stones take no steps; " + evidence + kSleep));
     settings.push_back(
         entry("/material/youngs_modulus", sc.contact.dem.stone.youngs_modulus, false, kStiffness));
   } else {
-    settings.push_back(entry("/time/relaxation_fraction", sc.time.relaxation_fraction, true,
-                             "default 0.05 x the drag relaxation time; " + std::string(kPoints)));
+    settings.push_back(
+        defaulted(sc, "/time/relaxation_fraction", sc.time.relaxation_fraction,
+                  "default 0.05 x the drag relaxation time; " + std::string(kPoints)));
   }
   const bool coupling_auto = sc.fluid.coupling == coupling::CouplingRequest::automatic;
   settings.push_back(
@@ -130,14 +139,14 @@ OrderedJson auto_settings_json(const scene::Scene& sc, bool contacts, bool two_w
                                        : OrderedJson(sc.fluid.cell_size),
                              cell_auto,
                              cell_auto ? ev + kCellSize : "set by the scene; " + ev + kCellSize));
-    settings.push_back(entry("/fluid/dt_max", sc.fluid.dt_max, true, ev + kDtMax));
-    settings.push_back(entry("/fluid/mapping",
-                             sc.fluid.mapping == coupling::MapMode::centre ? "centre" : "kernel",
-                             true, ev + kMapping));
+    settings.push_back(defaulted(sc, "/fluid/dt_max", sc.fluid.dt_max, ev + kDtMax));
+    settings.push_back(defaulted(
+        sc, "/fluid/mapping", sc.fluid.mapping == coupling::MapMode::centre ? "centre" : "kernel",
+        ev + kMapping));
     settings.push_back(
-        entry("/fluid/slip_correction",
-              sc.fluid.slip_correction == coupling::SlipCorrection::oseen ? "oseen" : "none", true,
-              ev + kSlip));
+        defaulted(sc, "/fluid/slip_correction",
+                  sc.fluid.slip_correction == coupling::SlipCorrection::oseen ? "oseen" : "none",
+                  ev + kSlip));
   }
   return {{"target",
            {{"drift", kAutoTarget},

@@ -383,9 +383,7 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::RunView& view,
         {"max_clamped_volume", t.clamped_volume_max},
         {"bed_solid_cells", t.bed_solid_cells},
         {"momentum_audit_max", t.audit_max},
-        {"audited_steps", t.audited_steps},
-        {"wall_seconds_fluid", t.wall_fluid},
-        {"wall_seconds_dem", t.wall_dem}};
+        {"audited_steps", t.audited_steps}};
   }
   // The turbulence model that ran (io/turbulence_json.hpp).
   run["turbulence"] = turbulence_json(sc, view.two_way() != nullptr);
@@ -461,10 +459,21 @@ OrderedJson make_summary(const scene::Scene& sc, const coupling::RunView& view,
     out["gradation"] = scene::gradation_summary(sc, d, m, k);
   }
   out["stones"] = stones;
-  out["wall_time"] = {{"total_s", facts.wall.total},
-                      {"simulation_s", facts.wall.simulation},
-                      {"output_s", facts.wall.output}};
+  out["wall_time"] = wall_time_json(view, facts);
   return out;
+}
+
+OrderedJson wall_time_json(const coupling::RunView& view, const RunFacts& facts) {
+  OrderedJson w = {{"total_s", facts.wall.total},
+                   {"simulation_s", facts.wall.simulation},
+                   {"output_s", facts.wall.output}};
+  if (facts.checkpoint_s >= 0.0) w["checkpoint_s"] = facts.checkpoint_s;
+  if (const coupling::TwoWayCoupler* tw = view.two_way()) {
+    w["fluid_s"] = tw->totals().wall_fluid;
+    w["dem_s"] = tw->totals().wall_dem;
+  }
+  if (facts.one_way_companion_s >= 0.0) w["one_way_companion_s"] = facts.one_way_companion_s;
+  return w;
 }
 
 }  // namespace riprap::io

@@ -28,7 +28,15 @@ struct RunFacts {
   coupling::FidelityChoice fidelity;
   std::vector<std::string> warnings;
   WallTimes wall;
+  double checkpoint_s = -1.0;         ///< [s] writing checkpoints; < 0: not reported
+  double one_way_companion_s = -1.0;  ///< [s] two-way: the one-way companion run; < 0: none
 };
+
+/// The "wall_time" object: total_s, simulation_s, output_s, then checkpoint_s when reported;
+/// for a two-way run also fluid_s and dem_s (the coupled steps' fluid and DEM parts of
+/// simulation_s) and one_way_companion_s (the one-way run of landing_shift). Every wall-clock
+/// figure of summary.json is here and nowhere else.
+OrderedJson wall_time_json(const coupling::RunView& view, const RunFacts& facts);
 
 OrderedJson make_summary(const scene::Scene& scene, const coupling::RunView& view,
                          const RunFacts& facts);

@@ -94,6 +94,8 @@ void read_fluid(const ObjectReader& top, Scene& s) {
                                 : coupling::SlipCorrection::none;
   s.fluid.alpha_min = r.number("alpha_min", 0.1, Range::closed(0.01, 0.9));
   s.fluid.dt_max = r.number("dt_max", 0.025, Range::closed(1e-4, 0.1));
+  for (const char* k : {"dt_max", "mapping", "slip_correction"})
+    if (r.given(k)) s.given_settings.push_back(r.ptr(k));
 }
 
 void read_time(const ObjectReader& top, Scene& s) {
@@ -126,6 +128,8 @@ void read_time(const ObjectReader& top, Scene& s) {
       r.number("relaxation_fraction", s.time.relaxation_fraction, Range{0.0, 0.5, true, false, ""});
   s.time.max_step = r.number("max_step", s.time.max_step, Range{0.0, 1.0, true, false, "s"});
   s.time.outer_step = r.number("outer_step", s.time.outer_step, Range{0.0, 1.0, true, false, "s"});
+  for (const char* k : {"dem_load_tolerance", "relaxation_fraction", "outer_step"})
+    if (r.given(k)) s.given_settings.push_back(r.ptr(k));
 }
 
 void read_output(const ObjectReader& top, Scene& s) {

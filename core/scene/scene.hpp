@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 // A scene as typed structs: what the physics receives instead of JSON (STYLE.md section 1).
 // Keys, meanings and defaults: SPEC.md "Scene file: the core keys" and docs/scene.md.
@@ -194,6 +195,12 @@ struct Scene {
   UncertaintySpec uncertainty;
   std::filesystem::path base_dir;  ///< folder of the scene file: relative paths start there
   std::string resolved_json;       ///< the scene as run (overrides applied, comments stripped)
+  /// JSON pointers of the settings with an automatic default that the scene (or a --set) gave
+  /// itself (summary.json run.time_stepping.auto says which settings took the default).
+  std::vector<std::string> given_settings;
+  bool gave(const std::string& pointer) const {
+    return std::find(given_settings.begin(), given_settings.end(), pointer) != given_settings.end();
+  }
 };
 
 /// Reads a scene file (// and /* */ comments allowed), applies "key.path=value" overrides, and

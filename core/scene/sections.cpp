@@ -271,6 +271,7 @@ void read_contact(const ObjectReader& top, Scene& s) {
     s.contact.enabled = model != "none";
     s.contact.automatic = model == "auto";
     sleep = r.boolean("sleep", sleep);
+    if (r.given("sleep")) s.given_settings.push_back(r.ptr("sleep"));
     rolling = r.choice("rolling", rolling, {"epsd", "cdt", "none"});
     rolling_damping = r.number("rolling_damping", rolling_damping, Range::closed(0.0, 10.0));
     limit_force = r.boolean("limit_force", limit_force);

@@ -54,9 +54,10 @@ TEST(PlanShare, FindsTheReleaseThatPutsTheMostRockInside) {
   EXPECT_TRUE(plan["converged"].get<bool>());
   EXPECT_GT(plan["simulations"]["fast"].get<int>(), 4);
   EXPECT_GT(plan["wall_time_s"]["total"].get<double>(), 0.0);
-  // Running the planned scene as a user would gives the share the plan reported.
+  // Running the planned scene on the plan's tier (one-way, docs/planning.md) gives the share
+  // the plan reported.
   const Result run = sh("run " + (d / "plan" / "planned-scene.json").string() + " --out " +
-                        (d / "run").string() + " -q");
+                        (d / "run").string() + " --set fluid.coupling=one_way -q");
   ASSERT_EQ(run.code, 0) << run.output;
   const Json summary = read_json(d / "run" / "summary.json");
   EXPECT_NEAR(summary["run"]["placement"]["accurate"]["mass_share_inside"].get<double>(),

@@ -7,7 +7,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 riprap_add_test(test_io io
   SOURCES vtk_files_test.cpp hdf5_files_test.cpp h5py_test.cpp run_files_test.cpp
           paraview_test.cpp checkpoint_test.cpp restart_cli_test.cpp
-          flow_files_test.cpp
+          flow_files_test.cpp auto_settings_test.cpp
   LIBS riprap_io_files riprap_scene VTK::CommonCore VTK::CommonDataModel VTK::IOXML
        VTK::IOXMLParser HDF5::HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(test_io PRIVATE

@@ -144,13 +144,7 @@ bool run_and_kill(const std::vector<std::string>& args, const fs::path& out, uns
 nlohmann::ordered_json summary_without_wall_time(const fs::path& dir) {
   auto j = nlohmann::ordered_json::parse(text_of(dir / "summary.json"));
   EXPECT_TRUE(j.contains("wall_time"));
-  j.erase("wall_time");
-  // two-way: the wall seconds of the fluid and the DEM, and of the one-way companion
-  if (j["run"]["fidelity"].contains("two_way")) {
-    j["run"]["fidelity"]["two_way"].erase("wall_seconds_fluid");
-    j["run"]["fidelity"]["two_way"].erase("wall_seconds_dem");
-  }
-  if (j.contains("landing_shift")) j["landing_shift"].erase("one_way_wall_time_s");
+  j.erase("wall_time");  // every wall-clock figure (two-way's fluid, DEM and companion too)
   return j;
 }
 

@@ -121,9 +121,8 @@ Json run_sample(const std::string& sample, const fs::path& out, const std::strin
 
 TEST(Cli, SameSceneAndSeedGiveIdenticalSummary) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
-  // Pinned to one-way: two-way summaries hold wall seconds outside "wall_time"
-  // (run.fidelity.two_way.wall_seconds_*, landing_shift.one_way_wall_time_s), and two two-way
-  // runs would add 40 s to the suite; Determinism (tests/stress) runs the sample two-way.
+  // Pinned to one-way: two two-way runs would add 40 s to the suite; Determinism (tests/stress)
+  // compares two two-way runs of the sample.
   const std::string one_way = "--set fluid.coupling=one_way";
   Json ja = run_sample("paper-2.00.json", a, one_way),
        jb = run_sample("paper-2.00.json", b, one_way);
@@ -214,13 +213,17 @@ TEST(Cli, PaperSweepDriftGrowsWithCurrentSettlingBarelyChanges) {
   // larger effect needs cloud effects. That claim is about single stones, so it is checked with
   // point particles ("contact.model": "none"), where every stone also stays within the single-
   // stone drift band; with contacts collisions change settling times by a few per cent either way.
+  // Both pinned to one-way (the paper bag is a cloud, so auto takes two-way): these are claims
+  // about stones in the prescribed current; the two-way trends are bench/ensemble's sweep.
   std::vector<Json> point, dem;
   for (const char* v : {"1.00", "1.25", "1.50", "2.00"}) {
     const fs::path out = scratch(std::string("sweep") + v);
-    point.push_back(run_sample(std::string("paper-") + v + ".json", out,
-                               "--set contact.model=none --set output.vtk=false"));
-    dem.push_back(run_sample(std::string("paper-") + v + ".json", out,
-                             "--set output.vtk=false --set output.hdf5=false"));
+    point.push_back(
+        run_sample(std::string("paper-") + v + ".json", out,
+                   "--set fluid.coupling=one_way --set contact.model=none --set output.vtk=false"));
+    dem.push_back(
+        run_sample(std::string("paper-") + v + ".json", out,
+                   "--set fluid.coupling=one_way --set output.vtk=false --set output.hdf5=false"));
     fs::remove_all(out);
   }
   const auto mean = [](const Json& r, std::size_t c, const char* k) {
@@ -297,7 +300,7 @@ std::vector<double> practice_k(const std::string& set) {
     "stones": {"gradation": {"table": [{"mass": 5, "count": 2}, {"mass": 50, "count": 2},
                                        {"mass": 279, "count": 2}]}},
     "release": {"preset": "point", "position": [0, 0, 14.8]},
-    "contact": {"model": "none"},
+    "contact": {"model": "none"}, "fluid": {"coupling": "one_way"},
     "output": {"vtk": false, "hdf5": false, "report": false}})";
   const Result r = sh("run " + (dir / "rock.json").string() + " --out " + (dir / "out").string() +
                       " --quiet " + set);

@@ -81,7 +81,8 @@ TEST(ContactCli, WetGroupLandsPilesAndRests) {
 }
 
 /// A reduced riprap throw: 32 stones in two classes dumped as a bag into 4 m of water flowing at
-/// a uniform 1.5 m/s (contacts by the "auto" default, stones on the bed in the rough-bed layer).
+/// a uniform 1.5 m/s (contacts by the "auto" default, stones on the bed in the rough-bed layer;
+/// the prescribed current, one-way: what is tested is the DEM deposit, not the cloud).
 std::string small_throw(const std::string& end, bool sleep) {
   return R"({"seed": 3, "water": {"depth": 4.0},
     "current": {"profile": "uniform", "mean_speed": 1.5},
@@ -89,7 +90,7 @@ std::string small_throw(const std::string& end, bool sleep) {
     "stones": {"shape": "sphere", "gradation": {"table": [{"diameter": 0.25, "count": 24},
                                        {"diameter": 0.4, "count": 8}]}},
     "release": {"preset": "bag", "position": [0, 0, 3.4], "solid_fraction": 0.3},
-    "contact": {"sleep": )" +
+    "fluid": {"coupling": "one_way"}, "contact": {"sleep": )" +
          std::string(sleep ? "true" : "false") + R"(}, "time": {"end": )" + end + R"(},
     "output": {"vtk": false, "hdf5": false, "report": false}})";
 }

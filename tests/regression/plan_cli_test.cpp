@@ -45,8 +45,10 @@ std::array<double, 2> resting_centroid(const Json& summary) {
 }
 
 const fs::path kSource = RIPRAP_SOURCE_DIR;
+// The planned scenes run on the tier the plan searched and confirmed on (one-way: docs/
+// planning.md); the paper bag would take two-way under auto.
 const std::string kQuietRun =
-    " --set output.vtk=false --set output.hdf5=false "
+    " --set fluid.coupling=one_way --set output.vtk=false --set output.hdf5=false "
     "--set output.report=false -q";
 
 TEST(Plan, SingleStoneOffsetIsItsSimulatedDrift) {

@@ -83,13 +83,9 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     std::string output;
     ASSERT_EQ(run_with_threads(t, out, output), 0) << output;
     summary[t - 1] = Json::parse(slurp(out / "summary.json"));
-    summary[t - 1].erase("wall_time");
-    // wall-clock seconds outside "wall_time" (two-way summaries; docs/outputs.md)
-    Json& fid = summary[t - 1]["run"]["fidelity"];
-    ASSERT_EQ(fid["coupling"], "two_way");
-    fid["two_way"].erase("wall_seconds_fluid");
-    fid["two_way"].erase("wall_seconds_dem");
-    summary[t - 1]["landing_shift"].erase("one_way_wall_time_s");
+    ASSERT_TRUE(summary[t - 1]["wall_time"].contains("fluid_s"));  // two-way's wall seconds
+    summary[t - 1].erase("wall_time");  // every wall-clock figure, two-way's included
+    ASSERT_EQ(summary[t - 1]["run"]["fidelity"]["coupling"], "two_way");
     h5[t - 1] = read_datasets(out / "results.h5");
   }
   EXPECT_EQ(summary[0].dump(1), summary[1].dump(1));
