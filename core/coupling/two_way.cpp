@@ -165,6 +165,7 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
         p.x[i] = (*r.join_x)[i] + s * (*r.join_v)[i] + 0.5 * s * s * m.gravity;
         p.v[i] = (*r.join_v)[i] + s * m.gravity;
         p.active[i] = 1;
+        entered_.push_back(static_cast<std::uint32_t>(i));
         tr.entered = true;
         tr.submerged = true;
         tr.entry_time = (*r.join_time)[i];
@@ -281,6 +282,30 @@ void TwoWayCoupler::map_solids(CoupledRun& r) {
     row_[i] = static_cast<std::int32_t>(map_.add(g, setup_.map, p.x[i], d, sphere_volume(d)));
   }
   map_.finish(g, setup_.map);
+  // Stones that joined at this step's start were not mapped before: their volume appears in
+  // the grid at once. It is no displacement flow: a stone released under water was displacing
+  // that water already (in the hold or the grab, outside the DEM), and the water a stone
+  // displaces as it crosses the surface raises the free surface, which the rigid lid cannot. As
+  // a continuity source d(alpha_f)/dt (eq. 2 of piso.hpp) it would act over one step, often a
+  // short one cut at the join, so its pressure pulse grows as 1 / dt and kicks the joining
+  // stone and its neighbours through -V grad p and added mass (barge preset: 0.8 m/s in one
+  // 0.45 ms step). So the step's previous fluid fraction holds them too: alpha_f changes only
+  // where stones move. (The first step has no previous alpha: the solver takes alpha itself.)
+  if (!entered_.empty() && totals_.fluid_steps > 0) {
+    fluid::CellSources& s = solver_->sources();
+    std::vector<double> prev = s.alpha;  // the last step's alpha_f (set_fluid_sources)
+    const double rv = 1.0 / g.cell_volume();
+    for (const std::uint32_t i : entered_) {
+      if (row_[i] < 0) continue;
+      const std::size_t k = static_cast<std::size_t>(row_[i]);
+      const double vol = sphere_volume(2.0 * p.radius[i]);
+      for (std::uint32_t e = map_.offset[k]; e < map_.offset[k + 1]; ++e)
+        prev[map_.entry[e].cell] -= map_.entry[e].w * vol * rv;
+    }
+    for (double& a : prev) a = std::max(a, setup_.map.alpha_min);  // the map's clamp
+    s.alpha_previous = std::move(prev);
+  }
+  entered_.clear();
   totals_.clamped_cell_steps += static_cast<std::int64_t>(map_.clamped_cells);
   totals_.max_clamped_cells = std::max(totals_.max_clamped_cells, map_.clamped_cells);
   totals_.clamped_volume_max = std::max(totals_.clamped_volume_max, map_.clamped_volume);

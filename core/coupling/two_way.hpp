@@ -185,6 +185,7 @@ class TwoWayCoupler {
   std::vector<FlowSample> seen_;      ///< low-pass filtered flow at each stone (a sleeper sees it)
   std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not in water yet
   std::vector<std::uint8_t> asleep_;  ///< stone asleep at the start of this step
+  std::vector<std::uint32_t> entered_;  ///< stones joined at this step's start (map_solids)
   std::vector<fluid::FlowSnapshot> flow_frames_;  ///< of frames flow_base_, flow_base_ + 1, ...
   std::size_t flow_base_ = 0;
   TwoWayTotals totals_;

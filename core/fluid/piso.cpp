@@ -113,6 +113,20 @@ void FluidSolver::load_sources() {
         }
       }
   if (first_step_) f_.alpha_old = f_.alpha;
+  if (!sources_.alpha_previous.empty()) {  // solids that entered this step (CellSources)
+    if (sources_.alpha_previous.size() != grid_.cell_count())
+      throw NumericalError("coupling sources", "FluidSolver::sources()", "alpha_previous resized");
+    for (int k = 0; k < grid_.n[2]; ++k)
+      for (int j = 0; j < grid_.n[1]; ++j)
+        for (int i = 0; i < grid_.n[0]; ++i) {
+          const double a = sources_.alpha_previous[grid_.cell_index(i, j, k)];
+          if (!(a > 0.0 && a <= 1.0))
+            throw NumericalError("previous fluid fraction", cell_name(i, j, k),
+                                 "alpha_f = " + std::to_string(a) + " outside (0, 1]");
+          f_.alpha_old[cells.id(i, j, k)] = a;
+        }
+    sources_.alpha_previous.clear();
+  }
   // Only the fluid fraction needs ghosts: the face averages of the exchange and the body force
   // that read a ghost cell belong to boundary-normal faces, whose rows are identities.
   for (auto* v : {&f_.alpha, &f_.alpha_old}) bc_.fill_cell_ghosts(*v);

@@ -63,6 +63,13 @@ struct CellSources {
   std::vector<double> k_exchange;  ///< implicit exchange coefficient K_sl/rho [1/s]
   std::vector<Vec3> u_solid;       ///< mean particle velocity U_s [m/s]
   std::vector<Vec3> body_force;    ///< kinematic body force f [m/s^2]
+  /// Fluid fraction at the step start of the solids that `alpha` holds, for d(alpha_f)/dt in
+  /// the continuity equation (2); empty (the usual case): the last step's alpha. A coupler gives
+  /// it when solids enter the grid in this step without having moved in (a stone released under
+  /// water, where it was already displacing water, or one crossing the surface, whose volume the
+  /// free surface takes up): their volume in both, so their entry is no source. Used once: the
+  /// solver clears it after the step's sources are loaded.
+  std::vector<double> alpha_previous;
 };
 
 struct StepStats {
