@@ -200,12 +200,7 @@ void Simulation::advance_with_contacts(double t1) {
     cand.clear();
     for (std::size_t i = 0; i < s_.particles.size(); ++i) {
       StoneTrack& tr = s_.tracks[i];
-      if (tr.status == StoneStatus::pending && tr.release_time <= t + eps) {
-        tr.status = StoneStatus::moving;
-        tr.submerged = m.water.present && s_.particles.x[i].z() < m.water.depth;
-      }
-      const bool joined = s_.particles.active[i] != 0 || tr.status == StoneStatus::exited ||
-                          tr.status == StoneStatus::landed;
+      const bool joined = !release_for_join(s_, m, i, t, eps);  // run_state.hpp
       if (!joined && tr.status == StoneStatus::moving && s_.join_time[i] <= t + eps) {
         s_.particles.x[i] = s_.join_x[i];
         s_.particles.v[i] = s_.join_v[i];
@@ -214,12 +209,7 @@ void Simulation::advance_with_contacts(double t1) {
         record_entry(tr, s_.join_x[i], s_.join_v[i], s_.join_time[i]);
       } else if (!joined) {
         if (s_.join_time[i] < t1 - eps) cand.push_back(static_cast<std::uint32_t>(i));
-        if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
-          const double s = t - tr.release_time;
-          const Vec3 v0 = s_.join_v[i] - (s_.join_time[i] - tr.release_time) * m.gravity;
-          s_.particles.x[i] = tr.release_point + s * v0 + 0.5 * s * s * m.gravity;
-          s_.particles.v[i] = v0 + s * m.gravity;
-        }
+        if (tr.status == StoneStatus::moving) place_in_air(s_, m.gravity, i, t);  // for the frames
       }
       any_active |= s_.particles.active[i] != 0;
     }

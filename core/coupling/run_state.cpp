@@ -22,6 +22,24 @@ void restore(ArchiveReader& ar, Frame& f) {
   ar.get(f.status);
 }
 
+bool release_for_join(RunState& s, const OneWayModel& m, std::size_t i, double t, double eps) {
+  StoneTrack& tr = s.tracks[i];
+  if (tr.status == StoneStatus::pending && tr.release_time <= t + eps) {
+    tr.status = StoneStatus::moving;
+    tr.submerged = m.water.present && s.particles.x[i].z() < m.water.depth;
+  }
+  return !(s.particles.active[i] != 0 || tr.status == StoneStatus::exited ||
+           tr.status == StoneStatus::landed);
+}
+
+void place_in_air(RunState& s, const Vec3& gravity, std::size_t i, double t) {
+  const StoneTrack& tr = s.tracks[i];
+  const double dt = t - tr.release_time;
+  const Vec3 v0 = s.join_v[i] - (s.join_time[i] - tr.release_time) * gravity;
+  s.particles.x[i] = tr.release_point + dt * v0 + 0.5 * dt * dt * gravity;
+  s.particles.v[i] = v0 + dt * gravity;
+}
+
 void add_outer_step(ContactTotals& c, const dem::AdvanceStats& st, double dt) {
   c.contact_substeps += st.contact_substeps;
   c.free_substeps += st.free_substeps;

@@ -79,6 +79,14 @@ struct RunState {
   std::shared_ptr<TwoWayCoupler> two_way;
 };
 
+/// The joins of the DEM paths (contact_run.cpp, two_way.cpp), the part they share. Stone i at
+/// time t: released if its release time has come (pending -> moving, submerged if released under
+/// water); true while it has still to join the DEM (not active, not exited, not landed).
+bool release_for_join(RunState& s, const OneWayModel& m, std::size_t i, double t, double eps);
+/// A stone released but not yet in the water: on its ballistic path at t (for the frames), from
+/// its release point to its water entry (join_x, join_v at join_time).
+void place_in_air(RunState& s, const Vec3& gravity, std::size_t i, double t);
+
 /// A read-only view of a run: references into its live state (a view taken before the loop
 /// follows the run as it goes) and the figures derived from it. For the writers of core/io and
 /// the app's reports; valid while the simulation it came from lives.

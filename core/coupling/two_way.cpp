@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "coupling/events.hpp"
+#include "coupling/run_state.hpp"
 #include "dem/advance.hpp"
 
 namespace riprap::coupling {
@@ -142,9 +143,9 @@ void TwoWayCoupler::release_flow_frames(std::size_t k) {
 
 dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
   dem::AdvanceStats sum;
-  const OneWayModel& m = *r.model;
-  dem::Particles& p = *r.p;
-  std::vector<StoneTrack>& tracks = *r.tracks;
+  const OneWayModel& m = r.model;
+  dem::Particles& p = r.state.particles;
+  std::vector<StoneTrack>& tracks = r.state.tracks;
   const double eps = 1e-12 * std::max(1.0, t1);
   while (t_ < t1 - eps) {
     // Joins: a stone enters the DEM at its release under water or its exact water entry (it
@@ -152,33 +153,19 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
     double t_join = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i) {
       StoneTrack& tr = tracks[i];
-      if (tr.status == StoneStatus::pending && tr.release_time <= t_ + eps) {
-        tr.status = StoneStatus::moving;
-        tr.submerged = m.water.present && p.x[i].z() < m.water.depth;
-      }
-      const bool joined =
-          p.active[i] != 0 || tr.status == StoneStatus::exited || tr.status == StoneStatus::landed;
-      if (joined) continue;
-      if (tr.status == StoneStatus::moving && (*r.join_time)[i] <= t_ + eps) {
+      if (!release_for_join(r.state, m, i, t_, eps)) continue;  // joined already
+      if (tr.status == StoneStatus::moving && r.state.join_time[i] <= t_ + eps) {
         // placed on its ballistic path at the step boundary (exact in air)
-        const double s = t_ - (*r.join_time)[i];
-        p.x[i] = (*r.join_x)[i] + s * (*r.join_v)[i] + 0.5 * s * s * m.gravity;
-        p.v[i] = (*r.join_v)[i] + s * m.gravity;
+        const double s = t_ - r.state.join_time[i];
+        p.x[i] = r.state.join_x[i] + s * r.state.join_v[i] + 0.5 * s * s * m.gravity;
+        p.v[i] = r.state.join_v[i] + s * m.gravity;
         p.active[i] = 1;
         entered_.push_back(static_cast<std::uint32_t>(i));
-        tr.entered = true;
         tr.submerged = true;
-        tr.entry_time = (*r.join_time)[i];
-        tr.entry_point = (*r.join_x)[i];
-        tr.entry_velocity = (*r.join_v)[i];
+        record_entry(tr, r.state.join_x[i], r.state.join_v[i], r.state.join_time[i]);
       } else {
-        t_join = std::min(t_join, std::max((*r.join_time)[i], tr.release_time));
-        if (tr.status == StoneStatus::moving) {  // still in the air: ballistic, for the frames
-          const double s = t_ - tr.release_time;
-          const Vec3 v0 = (*r.join_v)[i] - ((*r.join_time)[i] - tr.release_time) * m.gravity;
-          p.x[i] = tr.release_point + s * v0 + 0.5 * s * s * m.gravity;
-          p.v[i] = v0 + s * m.gravity;
-        }
+        t_join = std::min(t_join, std::max(r.state.join_time[i], tr.release_time));
+        if (tr.status == StoneStatus::moving) place_in_air(r.state, m.gravity, i, t_);
       }
     }
     // Equal steps to the next stop (the run's outer-step grid point or a join): a short last
@@ -188,15 +175,15 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
     const double dt = span / std::ceil(span / solver_->next_dt() * (1.0 - 1e-9));
     coupled_step(r, dt, sum);
     t_ += dt;
-    r.st->t = t_;
-    update_events(m.domain, p, *r.st, tracks, *r.rest_speed, t_);
+    r.state.dem.t = t_;
+    update_events(m.domain, p, r.state.dem, tracks, r.state.rest_speed, t_);
   }
   return sum;
 }
 
 // One coupled step; the numbers are those of two_way.hpp.
 void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& sum) {
-  dem::Particles& p = *r.p;
+  dem::Particles& p = r.state.particles;
   const auto t0 = std::chrono::steady_clock::now();
   // 1. solids to the grid, drag coefficients at the slip of the step start
   map_solids(r);
@@ -235,7 +222,7 @@ void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& su
   }
   // 4. DEM sub-steps over the fluid step, accumulating what the loads gave
   const auto t1 = std::chrono::steady_clock::now();
-  dem::DemState& st = *r.st;
+  dem::DemState& st = r.state.dem;
   st.resize(p);
   st.load_impulse.assign(p.size(), Vec3::Zero());
   st.load_time.assign(p.size(), 0.0);
@@ -249,7 +236,7 @@ void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& su
       l.force = p.mass[i] * g;
       return l;
     };
-    add_stats(sum, dem::advance(*r.dem, st, p, dt, loads));
+    add_stats(sum, dem::advance(r.dem, st, p, dt, loads));
   } else {
     st.t += dt;
   }
@@ -261,7 +248,7 @@ void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& su
 }
 
 void TwoWayCoupler::map_solids(CoupledRun& r) {
-  const dem::Particles& p = *r.p;
+  const dem::Particles& p = r.state.particles;
   const fluid::Grid& g = solver_->grid();
   const std::size_t n = p.size();
   map_.reset(g);
@@ -274,7 +261,7 @@ void TwoWayCoupler::map_solids(CoupledRun& r) {
   seen_.resize(n);
   tau_.resize(n, -1.0);
   asleep_.assign(n, 0);
-  const dem::DemState& st = *r.st;
+  const dem::DemState& st = r.state.dem;
   for (std::size_t i = 0; i < n; ++i) {
     if (p.active[i] == 0) continue;
     asleep_[i] = i < st.sleeping.size() && st.sleeping[i] != 0;
@@ -362,9 +349,9 @@ FlowSample TwoWayCoupler::seen_flow(const CoupledRun& r, std::size_t i, const Fl
                                     double dt) {
   if (!asleep_[i]) return seen_[i] = f;
   if (tau_[i] < 0.0) {  // tau_p = (m + m_a) w_s / (2 W'), two_way.hpp
-    const dem::Particles& p = *r.p;
+    const dem::Particles& p = r.state.particles;
     const double d = 2.0 * p.radius[i], vol = sphere_volume(d), rho = load_params_.density;
-    const double w_s = terminal_speed(*r.model, {d, p.mass[i]});
+    const double w_s = terminal_speed(r.model, {d, p.mass[i]});
     const double weight = (p.mass[i] - rho * vol) * load_params_.gravity.norm();
     tau_[i] = weight > 0.0 && w_s > 0.0
                   ? (p.mass[i] + load_params_.added_mass * rho * vol) * w_s / (2.0 * weight)
@@ -431,8 +418,8 @@ void TwoWayCoupler::measured_exchange(double dt, Vec3& implicit_part, Vec3& expl
 }
 
 void TwoWayCoupler::exchange_bookkeeping(CoupledRun& r, double dt) {
-  const dem::Particles& p = *r.p;
-  const dem::DemState& st = *r.st;
+  const dem::Particles& p = r.state.particles;
+  const dem::DemState& st = r.state.dem;
   Vec3 s_total = Vec3::Zero();
   double scale = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {

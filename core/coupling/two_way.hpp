@@ -94,17 +94,14 @@ struct TwoWayTotals {
   double wall_fluid = 0.0, wall_dem = 0.0;  ///< wall seconds in the fluid step and the DEM
 };
 
-/// The run state the coupled step advances (owned by the run, Simulation).
+struct RunState;  // run_state.hpp (which holds the coupler)
+
+/// The run the coupled step advances: its state (particles, tracks, DEM state, the stones' join
+/// states and rest speeds) and the fixed model and contact model beside it (simulation.hpp).
 struct CoupledRun {
-  const OneWayModel* model = nullptr;
-  dem::Particles* p = nullptr;
-  std::vector<StoneTrack>* tracks = nullptr;
-  const dem::DemModel* dem = nullptr;
-  dem::DemState* st = nullptr;
-  const std::vector<double>* join_time = nullptr;
-  const std::vector<Vec3>* join_x = nullptr;
-  const std::vector<Vec3>* join_v = nullptr;
-  const std::vector<double>* rest_speed = nullptr;
+  const OneWayModel& model;
+  const dem::DemModel& dem;
+  RunState& state;
 };
 
 class TwoWayCoupler {

@@ -10,16 +10,7 @@ void Simulation::release_flow_frames(std::size_t k) {
 }
 
 void Simulation::advance_two_way(double t1) {
-  CoupledRun run;
-  run.model = &model_;
-  run.p = &s_.particles;
-  run.tracks = &s_.tracks;
-  run.dem = &*dem_model_;
-  run.st = &s_.dem;
-  run.join_time = &s_.join_time;
-  run.join_x = &s_.join_x;
-  run.join_v = &s_.join_v;
-  run.rest_speed = &s_.rest_speed;
+  CoupledRun run{model_, *dem_model_, s_};
   const double dt = t1 - s_.t;
   add_outer_step(s_.totals, s_.two_way->advance(run, t1), dt);
 }
