@@ -2,8 +2,7 @@
 // cadence, thread count and checkpointing never change a physical result"), and a run stopped
 // at a checkpoint and resumed from its state is bit-identical to the straight run (the grid
 // solver's fields, the exchange waiting for the next fluid step, the audit and the clocks are in
-// the state). A three-stone throw into a 1 m/s current on a coarse grid, 1.3 s of it: every
-// stone is in the water, two of them are in contact, the grid flow is disturbed by the stones.
+// the state). The three-stone throw of tests/support/two_way_scene.hpp.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,25 +13,17 @@
 #include "common/archive.hpp"
 #include "coupling/simulation.hpp"
 #include "scene/scene.hpp"
+#include "two_way_scene.hpp"
 
 namespace riprap {
 namespace {
 
 scene::Scene small_scene(double fps) {
-  return scene::load_scene_file(
-      std::string(RIPRAP_SOURCE_DIR) + "/samples/single-stone.json",
-      {"output.frames_per_second=" + std::to_string(fps), "output.vtk=false", "output.hdf5=false",
-       "output.report=false", "fluid.coupling=two_way", "fluid.cell_size=0.5", "water.depth=4",
-       "release.position=[0.5, 0.0, 3.0]", "domain.x=[-1.0, 4.0]", "domain.y=[-1.0, 1.0]",
-       "stones.gradation.table=[{\"mass\": 16, \"density\": 2650, \"count\": 3}]",
-       "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
+  return test::three_stone_scene(fps);
 }
 
 std::unique_ptr<coupling::Simulation> make(const scene::Scene& sc) {
-  const auto stones = scene::make_stones(sc);
-  auto sim = std::make_unique<coupling::Simulation>(
-      scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
-      scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
+  auto sim = test::make_run(sc);
   EXPECT_NE(sim->two_way(), nullptr);
   return sim;
 }

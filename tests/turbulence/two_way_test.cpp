@@ -20,27 +20,18 @@
 #include "fluid/current.hpp"
 #include "io/turbulence_json.hpp"
 #include "scene/scene.hpp"
+#include "two_way_scene.hpp"
 
 namespace riprap {
 namespace {
 
-// Three stones thrown as a bag into a 1 m/s current on a coarse grid, 1.3 s (the scene of
-// tests/regression/two_way_run_test.cpp).
+// The three-stone throw of tests/support/two_way_scene.hpp at 10 frames/s.
 scene::Scene bag_scene() {
-  return scene::load_scene_file(
-      std::string(RIPRAP_SOURCE_DIR) + "/samples/single-stone.json",
-      {"output.frames_per_second=10", "output.vtk=false", "output.hdf5=false",
-       "output.report=false", "fluid.coupling=two_way", "fluid.cell_size=0.5", "water.depth=4",
-       "release.position=[0.5, 0.0, 3.0]", "domain.x=[-1.0, 4.0]", "domain.y=[-1.0, 1.0]",
-       "stones.gradation.table=[{\"mass\": 16, \"density\": 2650, \"count\": 3}]",
-       "release.preset=bag", "release.solid_fraction=0.3", "time.end=1.3"});
+  return test::three_stone_scene(10.0);
 }
 
 std::unique_ptr<coupling::Simulation> make(const scene::Scene& sc) {
-  const auto stones = scene::make_stones(sc);
-  return std::make_unique<coupling::Simulation>(
-      scene::make_one_way_model(sc), stones, scene::make_run_controls(sc),
-      scene::make_contact_setup(sc, stones.size()), scene::make_two_way_setup(sc, stones));
+  return test::make_run(sc);
 }
 
 // A fixed velocity u' for every stone in the water; counts its begin_step calls.
