@@ -126,8 +126,7 @@ bool too_few_cells(const GridBox& g) {
 
 }  // namespace
 
-CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::StoneInit>& stones,
-                                 bool auto_takes_two_way) {
+CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::StoneInit>& stones) {
   CouplingDecision d;
   if (!s.water.present || stones.empty()) return d;
   if (s.fluid.coupling == coupling::CouplingRequest::two_way) return {true, "requested", ""};
@@ -164,12 +163,6 @@ CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::Sto
         "{}, but the grid box ({:.3g} x {:.3g} x {:.3g} m) is less than 1.5 cells of {:.3g} m "
         "(the auto cell size, 2 d50) along one side: too small for a grid",
         why, g.length.x(), g.length.y(), g.length.z(), g.h);
-    return d;
-  }
-  if (!auto_takes_two_way) {
-    d.fallback = why +
-                 ", but auto does not take two-way yet (docs/two_way.md \"What auto "
-                 "picks\"): --set fluid.coupling=two_way runs it";
     return d;
   }
   return {true, "auto: " + why, ""};

@@ -249,13 +249,7 @@ struct CouplingDecision {
   std::string reason;    ///< two_way: "requested" or "auto: <the criterion's figures>"
   std::string fallback;  ///< auto and one-way runs although the criterion asks for two-way
 };
-/// Whether "auto" takes two-way where the criterion asks for it and two-way can run. Not yet:
-/// the `riprap init --preset barge` scene stops on the overlap guard two-way (stone 1 against
-/// stone 66, 0.098 m) and several one-way tests still run their scenes with auto; until both
-/// are mended auto runs one-way there and says so (fallback). docs/two_way.md "What auto picks".
-inline constexpr bool kAutoTakesTwoWay = false;
-CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::StoneInit>& stones,
-                                 bool auto_takes_two_way = kAutoTakesTwoWay);
+CouplingDecision decide_coupling(const Scene& s, const std::vector<coupling::StoneInit>& stones);
 /// decide_coupling(s, stones).two_way.
 bool wants_two_way(const Scene& s, const std::vector<coupling::StoneInit>& stones);
 /// The grid and coupling of a two-way run (enabled = wants_two_way). Grid box: the stone domain

@@ -43,10 +43,12 @@ with Scratch("install") as tmp:
     for name in SAMPLES:
         stem = name[:-5]
         # installed binary, installed sample, working folder outside the source tree
+        # one-way: what is tested is the installation (the grab is a cloud, which auto runs
+        # two-way, twice here)
         must([bin_riprap, "run", os.path.join(share, "samples", name), "--out", "inst-" + stem,
-              "--quiet"], cwd=work)
+              "--quiet", "--set", "fluid.coupling=one_way"], cwd=work)
         must([riprap, "run", os.path.join(source, "samples", name), "--out",
-              os.path.join(tmp, "build-" + stem), "--quiet"])
+              os.path.join(tmp, "build-" + stem), "--quiet", "--set", "fluid.coupling=one_way"])
         a, b = summary(os.path.join(work, "inst-" + stem)), summary(os.path.join(tmp, "build-" + stem))
         check(a == b, "%s: the installed riprap's summary.json differs from the build tree's" % name)
         check(os.path.getsize(os.path.join(work, "inst-" + stem, "report.html")) > 10000,

@@ -129,8 +129,10 @@ def write_flow(out):
 
 
 with Scratch("paraview") as tmp:
+    # one-way: the run writes no flow series of its own; the test adds a hand-made one below
     _, out = init_run(riprap, "point", tmp, ["--set", "output.report=false",
-                                             "--set", "output.hdf5=false"])
+                                             "--set", "output.hdf5=false",
+                                             "--set", "fluid.coupling=one_way"])
     check(os.path.exists(os.path.join(out, "paraview.py")), "the run wrote no paraview.py")
     a = render(out, "stones.png")
     blue = class_pixels(a, BLUE)

@@ -55,9 +55,11 @@ with Scratch("init") as tmp:
         e = errors(load_scene(scene))
         check(not e, "init --preset %s does not validate:\n%s" % (preset, "\n".join(e)))
         must([riprap, "check", scene])
-        # runs as written
+        # runs as written; one-way but for the point preset: auto takes two-way for most of
+        # these clouds and plumes (minutes together), which tests/twoway covers
         out = os.path.join(tmp, "out-" + preset)
-        must([riprap, "run", scene, "--out", out, "--quiet"])
+        pin = [] if preset == "point" else ["--set", "fluid.coupling=one_way"]
+        must([riprap, "run", scene, "--out", out, "--quiet"] + pin)
         with open(os.path.join(out, "summary.json")) as f:
             s = json.load(f)
         ran = s["scene"]["release"]["preset"]

@@ -34,13 +34,17 @@ const std::string kPaper = RIPRAP_SOURCE_DIR "/samples/paper-2.00.json";
 
 std::vector<std::string> point_args() {
   // The 277-stone paper case on small steps (about 0.5 s of work): long enough to be killed.
-  // (contact.model set explicitly: the default may change to DEM contacts).
-  return {"--set", "contact.model=none", "--set", "time.relaxation_fraction=0.002"};
+  // (contact.model set explicitly: the default may change to DEM contacts; one-way pinned: the
+  // bag is a cloud, which auto runs two-way).
+  return {"--set", "contact.model=none",    "--set", "time.relaxation_fraction=0.002",
+          "--set", "fluid.coupling=one_way"};
 }
 
-std::vector<std::string> dem_args() {
+std::vector<std::string> dem_args(const char* coupling = "fluid.coupling=one_way") {
   // 40 stones dropped as a bag onto the bed with Hertz-Mindlin contacts: they pile up.
   return {"--set",
+          coupling,
+          "--set",
           "contact.model=hertz_mindlin",
           "--set",
           R"(stones.gradation.table=[{"diameter":0.3,"count":30},{"diameter":0.5,"count":10}])",
@@ -320,12 +324,10 @@ TEST(RestartCli, TwoWayKilledWithSleepersResumedEndsBitIdentical) {
   // checkpoint; the flow frames on disk stay, results.h5 /flow is rebuilt from the frame log.
   // Killed as soon as checkpoint 40 (t = 2.0 s: the bag has landed, stones are asleep) is on
   // disk, with 4 s of run left: no race with the end of the run, even on a loaded machine.
-  std::vector<std::string> args = dem_args();
+  std::vector<std::string> args = dem_args("fluid.coupling=two_way");
   args.back() = "time.end=6.0";
-  for (const char* s : {"fluid.coupling=two_way", "output.report=false"}) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
+  args.push_back("--set");
+  args.push_back("output.report=false");
   check_kill_and_resume("twoway", args, 40, false, 0, true);
 }
 

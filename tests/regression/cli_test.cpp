@@ -247,8 +247,8 @@ TEST(Cli, PaperSweepDriftGrowsWithCurrentSettlingBarelyChanges) {
   // nearly cancel (one stone at 1.0007 of the bound), so the upper bound is no law there.
   const fs::path sn_out = scratch("sweep-sn");
   const Json sn = run_sample("paper-2.00.json", sn_out,
-                             "--set contact.model=none --set output.vtk=false "
-                             "--set fluid.drag=schiller_naumann");
+                             "--set fluid.coupling=one_way --set contact.model=none "
+                             "--set output.vtk=false --set fluid.drag=schiller_naumann");
   fs::remove_all(sn_out);
   for (const auto& st : sn["stones"]) {
     if (st["status"] != "landed") continue;

@@ -32,19 +32,12 @@ const std::string kBox = R"("domain": {"x": [-4.0, 12.0], "y": [-4.0, 4.0]},)";
 TEST(AutoCoupling, ACompactCloudRunsTwoWay) {
   const scene::Scene s = scene::load_scene_text(bag_scene(kBox, R"({"coupling": "auto"})"));
   const auto stones = scene::make_stones(s);
-  const scene::CouplingDecision d = scene::decide_coupling(s, stones, /*auto_takes_two_way=*/true);
+  const scene::CouplingDecision d = scene::decide_coupling(s, stones);
   EXPECT_TRUE(d.two_way);
   EXPECT_NE(d.reason.find("auto: the criterion's largest drift change"), std::string::npos)
       << d.reason;
   EXPECT_TRUE(d.fallback.empty());
-  // As shipped (scene::kAutoTakesTwoWay false) auto runs one-way and says what it would take.
-  const scene::CouplingDecision shipped = scene::decide_coupling(s, stones);
-  EXPECT_EQ(shipped.two_way, scene::kAutoTakesTwoWay);
-  if (!scene::kAutoTakesTwoWay) {
-    EXPECT_NE(shipped.fallback.find("auto does not take two-way yet"), std::string::npos)
-        << shipped.fallback;
-    EXPECT_FALSE(scene::make_two_way_setup(s, stones).enabled);
-  }
+  EXPECT_TRUE(scene::make_two_way_setup(s, stones).enabled);
 }
 
 TEST(AutoCoupling, OneStoneAndOneWayRequestStayOneWay) {
@@ -90,9 +83,7 @@ TEST(AutoCoupling, ABoxTooSmallForTheAutoCellFallsBackButAnExplicitCellSizeIsAnE
   EXPECT_NE(d.fallback.find("too small for a grid"), std::string::npos) << d.fallback;
   const scene::Scene e =
       scene::load_scene_text(bag_scene(narrow, R"({"coupling": "auto", "cell_size": 0.5})"));
-  if (scene::kAutoTakesTwoWay) {  // as shipped, auto does not reach the grid (scene.hpp)
-    EXPECT_THROW(scene::make_two_way_setup(e, scene::make_stones(e)), InputError);
-  }
+  EXPECT_THROW(scene::make_two_way_setup(e, scene::make_stones(e)), InputError);
   EXPECT_THROW(
       scene::make_two_way_setup(
           scene::load_scene_text(bag_scene(narrow, R"({"coupling": "two_way", "cell_size": 0.5})")),
