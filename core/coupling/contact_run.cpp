@@ -1,7 +1,7 @@
 // The contact path of the run loop (see simulation.hpp): stones join the DEM when they are
 // released under water or reach the surface, the DEM advances them in outer steps on a fixed
 // time grid (cut at a join only where something could meet the joining stone before the next
-// grid time; see plan_joins) with the current's loads, and landing (first contact with the
+// grid time; see joins.hpp) with the current's loads, and landing (first contact with the
 // bed or a landed stone, located by the DEM inside its substeps), exit and rest are read off
 // after each outer step. Frames are recorded from that grid; one that falls between two outer
 // steps is recorded from a copy advanced to its time.
@@ -11,6 +11,7 @@
 
 #include "common/error.hpp"
 #include "coupling/events.hpp"
+#include "coupling/joins.hpp"
 #include "coupling/simulation.hpp"
 #include "dem/advance.hpp"
 
@@ -78,115 +79,6 @@ dem::ParticleLoad Simulation::stone_load(std::size_t i, const Vec3& x, const Vec
       .load;
 }
 
-// Joins inside an outer step [t, t_next] (water entry or release between two grid times): a
-// stone that nothing can meet before t_next flies alone from its exact entry state to t_next
-// (dem::fly_alone, the DEM's own free-flight steps) and joins there, instead of cutting the outer
-// step at its entry. Cutting at every entry made the number of dem::advance calls, each O(N),
-// grow with N (O(N^2) in all). "Nothing can meet it": its reach R (the path's largest distance
-// from the entry point) stays below its gap to the bed and walls, and below its gap to every
-// active stone (at t) minus that stone's bound E = (2 v_max + 2 |g| dt) dt + skin (v_max: the
-// fastest awake stone at t; a hit gives a stone at most the closing speed of two stones, and
-// gravity adds |g| dt), and to every other joiner minus its reach. Otherwise the step is cut at
-// that stone's entry, as before. Returns t_next; `early` gets the stones that join at it.
-double Simulation::plan_joins(double t, double t1, std::vector<std::uint32_t>& cand,
-                              std::vector<std::uint32_t>& early, dem::AdvanceStats& pre) {
-  early.clear();
-  if (cand.empty()) return t1;
-  const double eps = 1e-12 * std::max(1.0, t1);
-  const dem::DemModel& dm = *dem_model_;
-  std::vector<std::uint32_t> active;
-  double v_max = 0.0;
-  for (std::uint32_t j = 0; j < s_.particles.size(); ++j) {
-    if (s_.particles.active[j] == 0) continue;
-    active.push_back(j);
-    if (s_.dem.sleeping[j] == 0) v_max = std::max(v_max, s_.particles.v[j].norm());
-  }
-  if (active.empty()) {  // nothing to join into yet: cut at the first entry
-    double t_first = t1;
-    for (const auto i : cand) t_first = std::min(t_first, s_.join_time[i]);
-    return t_first;
-  }
-  auto loads = [this](std::size_t i, const Vec3& x, const Vec3& v, double tt) {
-    return stone_load(i, x, v, tt);
-  };
-  // The joiners' state before (inactive: their release state or ballistic frame position),
-  // put back for every one that does not join early.
-  std::vector<Vec3> x_keep(cand.size()), v_keep(cand.size()), w_keep(cand.size());
-  std::vector<dem::Quat> q_keep(cand.size());
-  for (std::size_t c = 0; c < cand.size(); ++c) {
-    x_keep[c] = s_.particles.x[cand[c]];
-    v_keep[c] = s_.particles.v[cand[c]];
-    w_keep[c] = s_.particles.omega[cand[c]];
-    q_keep[c] = s_.particles.q[cand[c]];
-  }
-  std::vector<double> reach(cand.size());
-  dem::CellGrid grid;
-  double t_next = t1;
-  for (;;) {
-    // Fly every joiner before t_next alone from its entry to t_next.
-    double reach_max = 0.0;
-    dem::AdvanceStats s;
-    for (std::size_t c = 0; c < cand.size(); ++c) {
-      const std::uint32_t i = cand[c];
-      reach[c] = 0.0;
-      if (s_.join_time[i] >= t_next - eps) continue;
-      s_.particles.x[i] = s_.join_x[i];
-      s_.particles.v[i] = s_.join_v[i];
-      s_.particles.omega[i] = w_keep[c];
-      s_.particles.q[i] = q_keep[c];
-      s_.flow->begin_step(i, s_.particles.x[i], s_.particles.v[i], s_.join_time[i]);
-      reach[c] = dem::fly_alone(dm, s_.dem, s_.particles, i, s_.join_time[i],
-                                t_next - s_.join_time[i], loads, s);
-      reach_max = std::max(reach_max, reach[c]);
-    }
-    const double dt = t_next - t;
-    const double e = (2.0 * v_max + 2.0 * model_.gravity.norm() * dt) * dt + dm.skin;
-    grid.build(s_.particles, active, 2.0 * dm.r_max + e + reach_max);
-    double t_cut = t_next;
-    for (std::size_t c = 0; c < cand.size(); ++c) {
-      const std::uint32_t i = cand[c];
-      if (s_.join_time[i] >= t_next - eps) continue;
-      const Vec3& x = s_.join_x[i];
-      const double ri = s_.particles.radius[i];
-      bool safe = true;
-      {  // the gap to the bed and walls, measured at the entry point
-        const Vec3 xs = s_.particles.x[i];
-        s_.particles.x[i] = x;
-        safe = dem::wall_gap(dm, s_.particles, i) > reach[c];
-        s_.particles.x[i] = xs;
-      }
-      if (safe)
-        grid.for_each_near(grid.cell_index(x), [&](std::uint32_t j) {
-          const double gap = (x - s_.particles.x[j]).norm() - ri - s_.particles.radius[j];
-          safe = safe && gap > reach[c] + e;
-        });
-      for (std::size_t k = 0; safe && k < cand.size(); ++k) {
-        const std::uint32_t j = cand[k];
-        if (k == c || s_.join_time[j] >= t_next - eps) continue;
-        safe = (x - s_.join_x[j]).norm() - ri - s_.particles.radius[j] > reach[c] + reach[k];
-      }
-      if (!safe) t_cut = std::min(t_cut, s_.join_time[i]);
-    }
-    if (t_cut >= t_next) {
-      pre = s;
-      break;
-    }
-    t_next = t_cut;  // the stone at fault joins exactly there; try the earlier ones again
-  }
-  for (std::size_t c = 0; c < cand.size(); ++c) {
-    const std::uint32_t i = cand[c];
-    if (s_.join_time[i] < t_next - eps) {
-      early.push_back(i);
-    } else {
-      s_.particles.x[i] = x_keep[c];
-      s_.particles.v[i] = v_keep[c];
-      s_.particles.omega[i] = w_keep[c];
-      s_.particles.q[i] = q_keep[c];
-    }
-  }
-  return t_next;
-}
-
 void Simulation::advance_with_contacts(double t1) {
   const OneWayModel& m = model_;
   auto loads = [this](std::size_t i, const Vec3& x, const Vec3& v, double t) {
@@ -213,8 +105,15 @@ void Simulation::advance_with_contacts(double t1) {
       }
       any_active |= s_.particles.active[i] != 0;
     }
+    // joins.hpp: a joiner nothing can meet before t1 flies alone to it and joins there
     dem::AdvanceStats pre;
-    const double t_next = plan_joins(t, t1, cand, early, pre);
+    const dem::DemModel& dm = *dem_model_;
+    const double t_next =
+        plan_joins(s_, dm, m.gravity.norm(), t, t1, cand, early, pre,
+                   [&](std::uint32_t i, double t_entry, double dt, dem::AdvanceStats& st) {
+                     s_.flow->begin_step(i, s_.particles.x[i], s_.particles.v[i], t_entry);
+                     return dem::fly_alone(dm, s_.dem, s_.particles, i, t_entry, dt, loads, st);
+                   });
     if (any_active) {
       for (std::size_t i = 0; i < s_.particles.size(); ++i)
         if (s_.particles.active[i] != 0)

@@ -36,14 +36,33 @@ void GridFlow::update(const fluid::FluidSolver& s, double dt) {
   dt_ = dt;
 }
 
-FlowSample GridFlow::sample(const SolidMap& m, std::size_t k) const {
+template <class T>
+T GridFlow::mean(const CellWeight* b, const CellWeight* e, const std::vector<T>& field) {
+  T sum = field[b->cell] * 0.0;  // the same sum as SolidMap::gather
+  for (; b != e; ++b) sum += b->w * field[b->cell];
+  return sum;
+}
+
+FlowSample GridFlow::sample(const CellWeight* b, const CellWeight* e) const {
   FlowSample out;
-  out.velocity = m.gather(k, u_);
-  out.acceleration = dt_ > 0.0 ? Vec3((out.velocity - m.gather(k, u_old_)) / dt_) : Vec3::Zero();
-  out.pressure_gradient = m.gather(k, grad_p_);
-  out.fluid_fraction = m.gather(k, alpha_);
+  out.velocity = mean(b, e, u_);
+  out.acceleration = dt_ > 0.0 ? Vec3((out.velocity - mean(b, e, u_old_)) / dt_) : Vec3::Zero();
+  out.pressure_gradient = mean(b, e, grad_p_);
+  out.fluid_fraction = mean(b, e, alpha_);
   out.water = true;
   return out;
+}
+
+FlowSample GridFlow::sample(const SolidMap& m, std::size_t k) const {
+  const CellWeight* row = m.entry.data();
+  return sample(row + m.offset[k], row + m.offset[k + 1]);
+}
+
+FlowSample GridFlow::sample_at(const fluid::Grid& g, const MapSpec& spec, const Vec3& x,
+                               double d) const {
+  thread_local std::vector<CellWeight> w;
+  stone_weights(g, spec, x, d, w);
+  return sample(w.data(), w.data() + w.size());
 }
 
 }  // namespace riprap::coupling

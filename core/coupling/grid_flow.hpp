@@ -21,6 +21,9 @@ class GridFlow {
   void update(const fluid::FluidSolver& s, double dt);
   /// The flow a stone of mapping row k sees.
   FlowSample sample(const SolidMap& m, std::size_t k) const;
+  /// The flow a stone of diameter d centred at x would see with the weights of spec (the same
+  /// weighted mean as its row would give), for a stone not in the map.
+  FlowSample sample_at(const fluid::Grid& g, const MapSpec& spec, const Vec3& x, double d) const;
   /// Cell velocity made of the interior faces only (boundary faces count 0): what the fluid's
   /// implicit exchange term acts on, for the momentum bookkeeping (two_way.cpp).
   Vec3 interior_velocity(const SolidMap& m, std::size_t k) const { return m.gather(k, u_int_); }
@@ -29,6 +32,10 @@ class GridFlow {
   void restore(ArchiveReader& ar);
 
  private:
+  template <class T>
+  static T mean(const CellWeight* b, const CellWeight* e, const std::vector<T>& field);
+  FlowSample sample(const CellWeight* b, const CellWeight* e) const;
+
   std::vector<Vec3> u_, u_old_, u_int_, grad_p_;
   std::vector<double> alpha_;
   double dt_ = 0.0;

@@ -121,8 +121,6 @@ class Simulation {
  private:
   void advance_point_particles(double t1);
   void advance_with_contacts(double t1);  // contact_run.cpp
-  double plan_joins(double t, double t1, std::vector<std::uint32_t>& cand,
-                    std::vector<std::uint32_t>& early, dem::AdvanceStats& pre);
   /// DEM paths: advances on the outer-step grid to the next frame time, records the frame.
   void advance_frame_on_grid();
   /// The outer step of the DEM paths: time.outer_step with contacts; two-way: the coupled

@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "coupling/events.hpp"
+#include "coupling/joins.hpp"
 #include "coupling/run_state.hpp"
 #include "dem/advance.hpp"
 
@@ -54,25 +55,33 @@ void add_stats(dem::AdvanceStats& sum, const dem::AdvanceStats& s) {
 }
 
 // turb (issue 13): the grid as a FlowSource, the flow a stone of this step's mapping row sees.
+// A stone without a row (a joiner flying alone to the step's end before it is mapped, joins.hpp)
+// sees the grid at its centre through the weights it would have there.
 class GridSource final : public FlowSource {
  public:
-  GridSource(const GridFlow& flow, const SolidMap& map, const std::vector<std::int32_t>& row)
-      : flow_(flow), map_(map), row_(row) {}
-  FlowSample sample(std::size_t stone, const Vec3& /*x*/, double /*t*/) const override {
-    return flow_.sample(map_, static_cast<std::size_t>(row_[stone]));
+  GridSource(const GridFlow& flow, const SolidMap& map, const std::vector<std::int32_t>& row,
+             const fluid::Grid& grid, const MapSpec& spec, const std::vector<double>& diameter)
+      : flow_(flow), map_(map), row_(row), grid_(grid), spec_(spec), diameter_(diameter) {}
+  FlowSample sample(std::size_t stone, const Vec3& x, double /*t*/) const override {
+    if (stone < row_.size() && row_[stone] >= 0)
+      return flow_.sample(map_, static_cast<std::size_t>(row_[stone]));
+    return flow_.sample_at(grid_, spec_, x, diameter_[stone]);
   }
 
  private:
   const GridFlow& flow_;
   const SolidMap& map_;
   const std::vector<std::int32_t>& row_;
+  const fluid::Grid& grid_;
+  const MapSpec& spec_;
+  const std::vector<double>& diameter_;
 };
 
 }  // namespace
 
 void TwoWayCoupler::set_flow_perturbation(std::shared_ptr<FlowPerturbation> perturbation) {
   perturbation_ = std::move(perturbation);
-  source_ = std::make_shared<GridSource>(flow_, map_, row_);
+  source_ = std::make_shared<GridSource>(flow_, map_, row_, solver_->grid(), setup_.map, diameter_);
   if (perturbation_) source_ = std::make_shared<PerturbedFlow>(source_, perturbation_);
 }
 
@@ -147,10 +156,19 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
   dem::Particles& p = r.state.particles;
   std::vector<StoneTrack>& tracks = r.state.tracks;
   const double eps = 1e-12 * std::max(1.0, t1);
+  diameter_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) diameter_[i] = 2.0 * p.radius[i];
+  std::vector<std::uint32_t> cand;
   while (t_ < t1 - eps) {
+    // Equal steps to t1: a short last step before it would make the adaptive step crawl.
+    const double span = t1 - t_;
+    const double dt = span / std::ceil(span / solver_->next_dt() * (1.0 - 1e-9));
+    const double t_end = t_ + dt;
     // Joins: a stone enters the DEM at its release under water or its exact water entry (it
-    // falls ballistically through the air, as in contact_run.cpp); the step is cut there.
-    double t_join = std::numeric_limits<double>::infinity();
+    // falls ballistically through the air, as in contact_run.cpp). One due at the step's start
+    // joins now and is mapped with the others; one due inside the step joins there in the DEM
+    // part of the step (coupled_step): the fluid step is never cut for a join.
+    cand.clear();
     for (std::size_t i = 0; i < p.size(); ++i) {
       StoneTrack& tr = tracks[i];
       if (!release_for_join(r.state, m, i, t_, eps)) continue;  // joined already
@@ -164,16 +182,11 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
         tr.submerged = true;
         record_entry(tr, r.state.join_x[i], r.state.join_v[i], r.state.join_time[i]);
       } else {
-        t_join = std::min(t_join, std::max(r.state.join_time[i], tr.release_time));
+        if (r.state.join_time[i] < t_end - eps) cand.push_back(static_cast<std::uint32_t>(i));
         if (tr.status == StoneStatus::moving) place_in_air(r.state, m.gravity, i, t_);
       }
     }
-    // Equal steps to the next stop (the run's outer-step grid point or a join): a short last
-    // step before it would make the adaptive step (growth-limited) crawl back up over many steps.
-    const double t_stop = t_join - t_ > 1e-4 ? std::min(t1, t_join) : t1;
-    const double span = t_stop - t_;
-    const double dt = span / std::ceil(span / solver_->next_dt() * (1.0 - 1e-9));
-    coupled_step(r, dt, sum);
+    coupled_step(r, dt, cand, sum);
     t_ += dt;
     r.state.dem.t = t_;
     update_events(m.domain, p, r.state.dem, tracks, r.state.rest_speed, t_);
@@ -181,8 +194,81 @@ dem::AdvanceStats TwoWayCoupler::advance(CoupledRun& r, double t1) {
   return sum;
 }
 
+void TwoWayCoupler::join_inside(CoupledRun& r, std::uint32_t i, double t_entry) {
+  StoneTrack& tr = r.state.tracks[i];
+  if (tr.status == StoneStatus::pending) tr.status = StoneStatus::moving;
+  tr.submerged = true;
+  r.state.particles.active[i] = 1;
+  entered_.push_back(i);  // mapped from the next step on, as a joiner (map_solids)
+  record_entry(tr, r.state.join_x[i], r.state.join_v[i], t_entry);
+}
+
+void TwoWayCoupler::set_join_flow(const dem::Particles& p, std::uint32_t i, double t_entry) {
+  if (join_flow_.size() < p.size()) join_flow_.resize(p.size());
+  source_->begin_step(i, p.x[i], p.v[i], t_entry);  // turb: the perturbation's state (if any)
+  FlowSample f = source_->sample(i, p.x[i], t_entry);
+  wall_layer(p.x[i], f);
+  join_flow_[i] = f;
+}
+
+void TwoWayCoupler::dem_with_joins(CoupledRun& r, double dt, std::vector<std::uint32_t>& cand,
+                                   dem::AdvanceStats& sum) {
+  dem::Particles& p = r.state.particles;
+  dem::DemState& st = r.state.dem;
+  const double t0 = t_, t_end = t0 + dt, eps = 1e-12 * std::max(1.0, t_end);
+  joined_.assign(p.size(), 0);
+  const Vec3 g = load_params_.gravity;
+  // Loads: a mapped stone's frozen load of step 3; a stone that joined inside this step has no
+  // row yet (the fluid takes it from the next step on): the grid's flow at its entry point
+  // (GridSource samples an unmapped stone at its centre), frozen over the rest of the step like
+  // the others', with the drag at its own slip (no self-disturbance in the grid to correct).
+  auto loads = [&](std::size_t i, const Vec3&, const Vec3& v, double) {
+    if (row_[i] >= 0) return load_[i].load;
+    if (joined_[i]) return fluid_load(load_params_, diameter_[i], p.mass[i], join_flow_[i], v).load;
+    dem::ParticleLoad l;
+    l.force = p.mass[i] * g;
+    return l;
+  };
+  const FlyAlone fly = [&](std::uint32_t i, double t_entry, double span, dem::AdvanceStats& s) {
+    set_join_flow(p, i, t_entry);
+    joined_[i] = 1;
+    return dem::fly_alone(r.dem, st, p, i, t_entry, span, loads, s);
+  };
+  std::vector<std::uint32_t> early;
+  double t = t0;
+  for (;;) {
+    // a stone the last part was cut for joins at its entry, exactly
+    for (const auto i : cand)
+      if (p.active[i] == 0 && r.state.join_time[i] <= t + eps) {
+        p.x[i] = r.state.join_x[i];
+        p.v[i] = r.state.join_v[i];
+        set_join_flow(p, i, t);
+        joined_[i] = 1;
+        join_inside(r, i, r.state.join_time[i]);
+      }
+    std::erase_if(cand, [&](std::uint32_t i) { return p.active[i] != 0; });
+    if (!(t < t_end - eps)) break;
+    // joins.hpp: one that nothing can meet before t_end flies alone to it and joins there
+    dem::AdvanceStats pre;
+    const double t_next = plan_joins(r.state, r.dem, g.norm(), t, t_end, cand, early, pre, fly);
+    bool any_active = false;
+    for (std::size_t i = 0; i < p.size() && !any_active; ++i) any_active = p.active[i] != 0;
+    const double h = t == t0 && t_next >= t_end ? dt : t_next - t;  // no cut: dt itself
+    if (any_active) {
+      add_stats(sum, dem::advance(r.dem, st, p, h, loads));
+    } else {
+      st.t += h;
+    }
+    sum.free_substeps += pre.free_substeps;
+    sum.particle_steps += pre.particle_steps;
+    for (const auto i : early) join_inside(r, i, r.state.join_time[i]);
+    t = t_next;
+  }
+}
+
 // One coupled step; the numbers are those of two_way.hpp.
-void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& sum) {
+void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, std::vector<std::uint32_t>& cand,
+                                 dem::AdvanceStats& sum) {
   dem::Particles& p = r.state.particles;
   const auto t0 = std::chrono::steady_clock::now();
   // 1. solids to the grid, drag coefficients at the slip of the step start
@@ -226,20 +312,7 @@ void TwoWayCoupler::coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& su
   st.resize(p);
   st.load_impulse.assign(p.size(), Vec3::Zero());
   st.load_time.assign(p.size(), 0.0);
-  bool any_active = false;
-  for (std::size_t i = 0; i < p.size(); ++i) any_active |= p.active[i] != 0;
-  if (any_active) {
-    const Vec3 g = load_params_.gravity;
-    auto loads = [&](std::size_t i, const Vec3&, const Vec3&, double) {
-      if (row_[i] >= 0) return load_[i].load;
-      dem::ParticleLoad l;
-      l.force = p.mass[i] * g;
-      return l;
-    };
-    add_stats(sum, dem::advance(r.dem, st, p, dt, loads));
-  } else {
-    st.t += dt;
-  }
+  dem_with_joins(r, dt, cand, sum);
   totals_.wall_dem += seconds_since(t1);
   // 5. what the stones received goes back to the fluid
   exchange_bookkeeping(r, dt);

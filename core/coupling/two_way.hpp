@@ -24,6 +24,16 @@
 //      explicit body force of the next fluid step. What the stones receive is what the fluid
 //      loses, to round-off, per step (audit below).
 //   6. Events (landing, deposit landing, exit, rest) by the caller.
+// Joins: a stone due at a step's start is mapped with the others. One that enters the water (or
+// is released under it) inside a step joins in step 4, never by cutting the fluid step: it flies
+// alone to the step's end if nothing can meet it before then, else the DEM part is cut at its
+// entry (coupling/joins.hpp, as the one-way contact run does); until the step's end it sees the
+// grid's flow at its entry point, frozen like the other loads, with the drag at its own slip,
+// and the fluid takes it from the next step on (a joiner of map_solids). So for less than one
+// fluid step the fluid does not feel it, and the audit (over the mapped stones) stays exact.
+// Cutting the fluid step at every entry made a dump of N stones cost N extra fluid steps, and
+// the growth-limited adaptive step several more after each (barge-300t: 6 698 fluid steps
+// instead of 320 in its first 8 s).
 // Sleeping stones stay in the map as fixed solids (U_s = 0, their drag in K). The flow a sleeper
 // sees is low-pass filtered (first order, time constant tau_p = (m + m_a) w_s / (2 W'), the
 // linearised drag response time of the stone at its terminal speed w_s, W' its submerged weight):
@@ -153,7 +163,17 @@ class TwoWayCoupler {
   Vec3 last_fluid_impulse() const { return audit_f_; }
 
  private:
-  void coupled_step(CoupledRun& r, double dt, dem::AdvanceStats& sum);
+  /// One coupled step of dt from t_; cand: the stones that join inside it (join time before
+  /// its end), in its DEM part.
+  void coupled_step(CoupledRun& r, double dt, std::vector<std::uint32_t>& cand,
+                    dem::AdvanceStats& sum);
+  /// Step 4: the DEM over the step, with the joins inside it (joins.hpp).
+  void dem_with_joins(CoupledRun& r, double dt, std::vector<std::uint32_t>& cand,
+                      dem::AdvanceStats& sum);
+  /// Stone i (at its entry state) joins the DEM inside the step; its entry time is recorded.
+  void join_inside(CoupledRun& r, std::uint32_t i, double t_entry);
+  /// The flow a stone joining inside the step sees until its end (the grid at its entry point).
+  void set_join_flow(const dem::Particles& p, std::uint32_t i, double t_entry);
   void map_solids(CoupledRun& r);
   /// The flow stone i sees this step: the sample itself while awake, filtered while asleep.
   FlowSample seen_flow(const CoupledRun& r, std::size_t i, const FlowSample& f, double dt);
@@ -183,6 +203,9 @@ class TwoWayCoupler {
   std::vector<double> tau_;           ///< filter time constant per stone [s]; < 0: not in water yet
   std::vector<std::uint8_t> asleep_;  ///< stone asleep at the start of this step
   std::vector<std::uint32_t> entered_;  ///< stones joined at this step's start (map_solids)
+  std::vector<double> diameter_;        ///< of every stone (a joiner's grid sample, GridSource)
+  std::vector<std::uint8_t> joined_;    ///< 1: joined inside this step, not mapped yet
+  std::vector<FlowSample> join_flow_;   ///< the flow such a stone sees until the step's end
   std::vector<fluid::FlowSnapshot> flow_frames_;  ///< of frames flow_base_, flow_base_ + 1, ...
   std::size_t flow_base_ = 0;
   TwoWayTotals totals_;

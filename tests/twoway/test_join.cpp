@@ -29,13 +29,17 @@ using test::stone;
 // touch in that time, and nothing moves them sideways by more than what the grid's own wake
 // gives (mm/s). The entry pulse of each release kicked the stones beside it (stone 1: 0.2 m/s
 // sideways, v_z 56 % off).
-TEST(TwoWayJoin, StonesReleasedUnderWaterOneByOneStartAsFreeFallInWater) {
+BoxCase layer_box() {
   BoxCase c;
   c.size = Vec3(1.5, 1.5, 4.0);
   c.cell = 0.2;
   c.dt_max = 0.01;
   c.frame = 0.01;
   c.end = 0.26;
+  return c;
+}
+
+std::vector<StoneInit> layer_stones() {
   const double d = 0.2;
   std::vector<StoneInit> s;
   for (int k = 0; k < 6; ++k) {
@@ -44,6 +48,12 @@ TEST(TwoWayJoin, StonesReleasedUnderWaterOneByOneStartAsFreeFallInWater) {
     x.release_time = 0.2037 + 0.0037 * k;
     s.push_back(x);
   }
+  return s;
+}
+
+TEST(TwoWayJoin, StonesReleasedUnderWaterOneByOneStartAsFreeFallInWater) {
+  const BoxCase c = layer_box();
+  const std::vector<StoneInit> s = layer_stones();
   auto sim = make_box_run(c, s);
   while (!sim->finished()) sim->advance_frame();
   const double rho = 1000.0, rho_s = 2650.0, ca = 0.5, g = 9.81;
@@ -62,6 +72,26 @@ TEST(TwoWayJoin, StonesReleasedUnderWaterOneByOneStartAsFreeFallInWater) {
   EXPECT_LT(worst_z, 0.03);
   EXPECT_LT(worst_xy, 0.02);
   EXPECT_LT(sim->two_way()->totals().audit_max, 1e-9);
+}
+
+// A join inside a coupled step happens in the step's DEM part (two_way.cpp dem_with_joins): the
+// joiner flies alone to the step's end or the DEM is cut at its entry, never the fluid step. So
+// the six releases between grid points leave the fluid on its grid: 0.26 s / dt_max = 26 steps
+// (the flow is far below the CFL bound: 0.26 m/s against 0.8 x 0.2 m / 0.01 s). Before, every
+// release cut a fluid step, and the growth-limited adaptive step took several more to recover
+// (the barge-300t sample: 6 698 fluid steps in its first 8 s instead of 320). Each stone's entry
+// is recorded at its release time.
+TEST(TwoWayJoin, JoinsBetweenGridPointsLeaveTheFluidStepsOnTheGrid) {
+  const BoxCase c = layer_box();
+  const std::vector<StoneInit> s = layer_stones();
+  auto sim = make_box_run(c, s);
+  while (!sim->finished()) sim->advance_frame();
+  EXPECT_EQ(sim->two_way()->totals().fluid_steps, 26);
+  for (int k = 0; k < 6; ++k) {
+    const StoneTrack& tr = sim->tracks()[static_cast<std::size_t>(k)];
+    ASSERT_TRUE(tr.entered) << "stone " << k;
+    EXPECT_DOUBLE_EQ(tr.entry_time, s[static_cast<std::size_t>(k)].release_time) << "stone " << k;
+  }
 }
 
 }  // namespace
