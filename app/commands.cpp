@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "app/companion.hpp"
 #include "app/progress.hpp"
 #include "common/archive.hpp"
 #include "common/error.hpp"
@@ -139,99 +140,6 @@ coupling::FidelityChoice fidelity_of(const scene::Scene& sc,
   return fid;
 }
 
-/// Mean landing point and settling time per size class of the stones that reached the bed (the
-/// settling time of summary.json: landing minus water entry).
-struct ClassLanding {
-  std::vector<Vec3> point;
-  std::vector<double> settling;
-  std::vector<std::size_t> n;
-};
-
-ClassLanding class_landing(const coupling::RunView& run) {
-  ClassLanding c;
-  const auto& p = run.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const coupling::StoneTrack& tr = run.tracks()[i];
-    if (!tr.reached_bed || !tr.entered) continue;
-    const auto k = static_cast<std::size_t>(p.cls[i]);
-    if (k >= c.n.size()) {
-      c.point.resize(k + 1, Vec3::Zero());
-      c.settling.resize(k + 1, 0.0);
-      c.n.resize(k + 1, 0);
-    }
-    c.point[k] += tr.landing_point;
-    c.settling[k] += tr.landing_time - tr.entry_time;
-    ++c.n[k];
-  }
-  for (std::size_t k = 0; k < c.n.size(); ++k)
-    if (c.n[k] > 0) {
-      c.point[k] /= static_cast<double>(c.n[k]);
-      c.settling[k] /= static_cast<double>(c.n[k]);
-    }
-  return c;
-}
-
-/// A two-way run's one-way companion (issue 12): the same scene and stones with
-/// fluid.coupling = one_way, run to its end; per class the shift of the mean landing point and
-/// of the mean settling time, two-way minus one-way (summary.json "landing_shift"). `sentence`
-/// gets the range for the fidelity line of the report, `companion_s` the companion's wall
-/// seconds (summary.json wall_time.one_way_companion_s).
-io::OrderedJson landing_shift(const scene::Scene& sc, const coupling::RunView& two,
-                              std::string& sentence, double& companion_s) {
-  scene::Scene one_sc = sc;
-  one_sc.fluid.coupling = coupling::CouplingRequest::one_way;
-  const auto stones = scene::make_stones(one_sc);
-  const auto one = make_simulation(one_sc, stones);
-  const double t0 = wall_seconds();
-  while (!one->finished()) one->advance_frame();
-  const ClassLanding a = class_landing(two), b = class_landing(one->view());
-  io::OrderedJson classes = io::OrderedJson::array();
-  double lo = 1e300, hi = -1e300, slo = 1e300, shi = -1e300;
-  for (std::size_t k = 0; k < std::max(a.n.size(), b.n.size()); ++k) {
-    const bool ha = k < a.n.size() && a.n[k] > 0, hb = k < b.n.size() && b.n[k] > 0;
-    io::OrderedJson c;
-    c["class"] = k;
-    c["landed_two_way"] = ha ? a.n[k] : 0;
-    c["landed_one_way"] = hb ? b.n[k] : 0;
-    const auto xy = [](const Vec3& v) { return io::OrderedJson::array({v.x(), v.y()}); };
-    c["mean_landing_point_two_way"] = ha ? xy(a.point[k]) : io::OrderedJson(nullptr);
-    c["mean_landing_point_one_way"] = hb ? xy(b.point[k]) : io::OrderedJson(nullptr);
-    c["mean_settling_time_two_way"] = ha ? io::OrderedJson(a.settling[k]) : nullptr;
-    c["mean_settling_time_one_way"] = hb ? io::OrderedJson(b.settling[k]) : nullptr;
-    if (ha && hb) {
-      const Vec3 d = a.point[k] - b.point[k];
-      const double dist = std::hypot(d.x(), d.y()), ds = a.settling[k] - b.settling[k];
-      c["landing_shift"] = xy(d);
-      c["landing_shift_m"] = dist;
-      c["settling_time_shift"] = ds;
-      lo = std::min(lo, dist);
-      hi = std::max(hi, dist);
-      slo = std::min(slo, ds);
-      shi = std::max(shi, ds);
-    } else {
-      c["landing_shift"] = nullptr;
-      c["landing_shift_m"] = nullptr;
-      c["settling_time_shift"] = nullptr;
-    }
-    classes.push_back(std::move(c));
-  }
-  if (hi >= lo)
-    sentence = fmt::format(
-        "; against its one-way companion (the same stones in the prescribed current) the mean "
-        "landing point of a class moves by {:.3g}-{:.3g} m and its mean settling time by "
-        "{:+.3g} to {:+.3g} s (summary.json landing_shift)",
-        lo, hi, slo, shi);
-  io::OrderedJson j;
-  j["against"] = "one_way";
-  j["description"] =
-      "per size class: mean landing point (x, y) [m] and mean settling time (landing minus water "
-      "entry) [s] of the stones that reached the bed, this two-way run and a one-way run of the "
-      "same scene; shifts are two-way minus one-way";
-  companion_s = wall_seconds() - t0;
-  j["classes"] = std::move(classes);
-  return j;
-}
-
 /// One run segment: from the start, or from a restored checkpoint, to the end.
 struct Segment {
   const scene::Scene& sc;
@@ -247,12 +155,13 @@ struct Segment {
 /// report.html and summary.json of a finished segment (the run's totals over all segments).
 template <class TotalNow>
 void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
-                   const TotalNow& total_now) {
+                   const TotalNow& total_now, OneWayCompanion* companion) {
   facts.warnings = run_warnings(g.sim.view(), g.fid);
   io::OrderedJson shift;  // two-way: the landing shift per class against one-way
-  if (g.sim.two_way()) {
+  if (companion) {
     std::string sentence;
-    shift = landing_shift(g.sc, g.sim.view(), sentence, facts.one_way_companion_s);
+    shift = landing_shift(g.sim.view(), companion->finish().view(), sentence);
+    facts.one_way_companion_s = companion->wall_seconds();
     facts.fidelity.reason += sentence;
   }
   // The report shows only the simulation's wall time, known here; summary.json is written
@@ -281,7 +190,7 @@ void write_summary(const Segment& g, io::RunFacts& facts, double checkpoint_s,
   }
   if (!g.quiet) {
     print_table(summary);
-    std::printf("fidelity: %s\nwrote %s\n", g.fid.reason.c_str(),
+    std::printf("fidelity: %s\nwrote %s\n", facts.fidelity.reason.c_str(),
                 (g.out / "summary.json").string().c_str());
   }
 }
@@ -303,6 +212,13 @@ int execute(const Segment& g) {
   if (g.from) started["resumed_from"] = g.from->file.filename().string();
   write_status(g.out, "running", sc.name, started);
   try {
+    // A two-way run's one-way companion runs beside it from the start (companion.hpp).
+    std::optional<OneWayCompanion> companion;
+    if (sim.two_way()) {
+      scene::Scene one_sc = sc;
+      one_sc.fluid.coupling = coupling::CouplingRequest::one_way;
+      companion.emplace(make_simulation(one_sc, scene::make_stones(one_sc)));
+    }
     ProgressPrinter progress(g.quiet);
     // VTK series and results.h5, as output asks (continued after a resume)
     // A two-way run also writes its grid flow at every stone frame (flow.pvd, results.h5 /flow),
@@ -356,7 +272,7 @@ int execute(const Segment& g) {
       if (sc.output.vtk) render::write_paraview_script(g.out);  // paraview --script=DIR/...
     }
     progress.update(sim.progress(), true);
-    write_summary(g, facts, checkpoint_s, total_now);
+    write_summary(g, facts, checkpoint_s, total_now, companion ? &*companion : nullptr);
     write_status(g.out, "done", "");
     // A finished run has nothing to resume: its checkpoints go (status "done" says why).
     if (checkpoints) checkpoints->remove();
