@@ -6,9 +6,14 @@
 # Prints per run the stones, wall time, contact particle-steps and the exponents b of
 # cost ~ N^b fitted (least squares in log-log) over the three. Baseline: linear cost (b = 1).
 # Usage: bench/dem/scaling.sh [BUILD_DIR] [END_TIME]   (default build, 4 s)
+#   COUPLING=two_way bench/dem/scaling.sh ...: the same releases two-way (default one_way, the
+#   DEM alone: under fluid.coupling auto the sample is a two-way run); two-way also prints the
+#   fluid steps and the fluid and DEM wall seconds of each run (the one-way companion, which
+#   runs beside it on its own thread, is in the wall time).
 set -eu
 build=${1:-build}
 end=${2:-4}
+coupling=${COUPLING:-one_way}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${TMPDIR:-/tmp}/riprap-bench-scaling
 mkdir -p "$out"
@@ -19,9 +24,10 @@ for f in 0.1 1 10; do
   dx0=$(python3 -c "print(-40 * $s if $f > 1 else -40)"); dx1=$(python3 -c "print(60 * $s if $f > 1 else 60)")
   dy=$(python3 -c "print(20 * $s if $f > 1 else 20)")
   rm -rf "$out/f$f"
-  echo "ran: riprap run samples/barge-300t.json --set release.load_mass=$mass release.hold_length=$hl release.hold_width=$hw domain.x=[$dx0,$dx1] domain.y=[-$dy,$dy] time.end=$end (no vtk/hdf5/report)"
+  echo "ran: riprap run samples/barge-300t.json --set fluid.coupling=$coupling release.load_mass=$mass release.hold_length=$hl release.hold_width=$hw domain.x=[$dx0,$dx1] domain.y=[-$dy,$dy] time.end=$end (no vtk/hdf5/report)"
   t0=$(date +%s.%N)
   "$build/app/riprap" run "$root/samples/barge-300t.json" -o "$out/f$f" -q --set time.end="$end" \
+    --set fluid.coupling="$coupling" \
     --set release.load_mass="$mass" --set release.hold_length="$hl" --set release.hold_width="$hw" \
     --set "domain.x=[$dx0,$dx1]" --set "domain.y=[-$dy,$dy]" \
     --set output.vtk=false --set output.hdf5=false --set output.report=false
@@ -38,9 +44,15 @@ for f in ("0.1", "1", "10"):
     ts = s["run"]["time_stepping"]
     rows.append((s["run"]["stones"], t1 - t0, ts["contact_particle_steps"], ts["particle_steps"],
                  s["run"]["landed"], s["run"]["simulated_time"]))
-for n, w, c, p, l, t in rows:
+for (n, w, c, p, l, t), f in zip(rows, ("0.1", "1", "10")):
     print(f"{n:6d} stones: wall {w:7.2f} s, contact particle-steps {c:.3e}, all particle-steps {p:.3e}, "
           f"landed by {t:.1f} s: {l}")
+    s = json.load(open(f"{out}/f{f}/summary.json"))
+    tw = s["run"].get("fidelity", {}).get("two_way")
+    if tw:
+        wt = s["wall_time"]
+        print(f"        two-way: {tw['fluid_steps']} fluid steps on {tw['grid_cells']} cells, fluid "
+              f"{wt['fluid_s']:.2f} s, DEM {wt['dem_s']:.2f} s, one-way companion {wt['one_way_companion_s']:.2f} s")
 def fit(ys):
     xs = [math.log(r[0]) for r in rows]; ys = [math.log(max(y, 1e-9)) for y in ys]
     mx = sum(xs) / 3; my = sum(ys) / 3
