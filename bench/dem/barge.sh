@@ -3,6 +3,8 @@
 # result per size class, against a named baseline (bench/dem/barge-baseline.json: the figures of
 # an earlier build of the same scene and end time). Accuracy target: every class's mean drift
 # within 2 % (and 0.05 m) of the baseline and its mean settling time within 2 %.
+# The run is the one-way contact run (--set fluid.coupling=one_way): under the default coupling
+# "auto" the sample is a two-way run now, and every baseline below was taken one-way.
 # Usage: bench/dem/barge.sh [BUILD_DIR] [END_TIME|auto] [--save NAME]
 #   END_TIME shortens the run (--set time.end=...); the baseline must have the same end time.
 #   --save NAME writes this run as the baseline NAME (into bench/dem/barge-baseline.json).
@@ -14,9 +16,10 @@ save=""
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${TMPDIR:-/tmp}/riprap-bench-barge
 rm -rf "$out"
-echo "ran: $build/app/riprap run samples/barge-300t.json --set time.end=$end (no vtk/hdf5/report), threads ${OMP_NUM_THREADS:-default}"
+echo "ran: $build/app/riprap run samples/barge-300t.json --set time.end=$end --set fluid.coupling=one_way (no vtk/hdf5/report), threads ${OMP_NUM_THREADS:-default}"
 t0=$(date +%s.%N)
 "$build/app/riprap" run "$root/samples/barge-300t.json" -o "$out" -q --set time.end="$end" \
+  --set fluid.coupling=one_way \
   --set output.vtk=false --set output.hdf5=false --set output.report=false
 t1=$(date +%s.%N)
 python3 - "$out" "$t0" "$t1" "$end" "$root/bench/dem/barge-baseline.json" "$save" <<'PY'
