@@ -57,7 +57,12 @@ void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& t
   }
   s.sleeps += to_sleep.size();
   s.wakes += st.woken.size();
-  st.pairs_dirty = true;
+  // The owner of their mixed pairs changes: moved in place (the list is rebuilt anyway when a
+  // crush left it dirty).
+  if (!st.pairs_dirty) {
+    st.pairs.reown(to_sleep, st.sleeping);
+    st.pairs.reown(st.woken, st.sleeping);
+  }
   to_sleep.clear();
   st.woken.clear();
 }
@@ -87,7 +92,8 @@ void crush(DemState& st, Particles& p, double t, AdvanceStats& s) {
 }
 
 void wake_on_load_change(const DemModel& m, DemState& st, const Particles& p, AdvanceStats& s) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  std::vector<std::uint32_t> woken;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
     if (!p.active[i] || !st.sleeping[i] || st.crushed[i]) continue;
     const ParticleLoad& l = st.load[i];
     const Vec3 now = l.force + l.drag_coeff * l.fluid_velocity;
@@ -95,10 +101,11 @@ void wake_on_load_change(const DemModel& m, DemState& st, const Particles& p, Ad
     if ((now - st.sleep_load[i]).squaredNorm() > tol * tol) {
       st.sleeping[i] = 0;
       st.still_time[i] = 0.0;
-      st.pairs_dirty = true;
+      woken.push_back(i);
       ++s.wakes;
     }
   }
+  if (!st.pairs_dirty) st.pairs.reown(woken, st.sleeping);
 }
 
 }  // namespace riprap::dem::detail

@@ -11,8 +11,8 @@ namespace riprap::dem::detail {
 [[noreturn]] void non_finite_error(const Particles& p, std::size_t i, const char* what);
 [[noreturn]] void substep_error(const Particles& p, std::size_t i, double n, double limit);
 
-/// Sleeping (dem/advance.hpp): puts `to_sleep` to sleep and wakes st.woken; marks the pair list
-/// for a rebuild when anything changed (the owner of mixed pairs changes). Clears both lists.
+/// Sleeping (dem/advance.hpp): puts `to_sleep` to sleep and wakes st.woken; the owner of their
+/// mixed pairs changes, moved in place (PairList::reown). Clears both lists.
 void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& to_sleep,
                        AdvanceStats& s);
 /// Crushes the stones in st.to_crush (docs/dem.md, "Crushed stones"): frozen where they are,

@@ -177,8 +177,7 @@ void DemState::resize(const Particles& p) {
   kick.resize(n);
   load_ref.resize(n);
   slack.resize(n, std::numeric_limits<double>::infinity());
-  if (pairs.offset.size() < n + 1)
-    pairs.offset.resize(n + 1, pairs.offset.empty() ? 0 : pairs.offset.back());
+  pairs.grow(n);
   pairs.x_build.resize(n, Vec3::Zero());
   landing_velocity.resize(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
 }

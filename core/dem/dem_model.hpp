@@ -217,7 +217,7 @@ struct DemState {
   std::vector<std::uint32_t> to_crush;  ///< scratch: members the last contact pass crushed
   std::vector<KickCoeff> kick;          ///< scratch: half-kick coefficients (contact mode)
   std::vector<LoadRef> load_ref;        ///< scratch: last load evaluation (contact mode)
-  bool pairs_dirty = false;             ///< scratch: ownership changed, rebuild the list
+  bool pairs_dirty = false;             ///< scratch: a stone left the list (crushed), rebuild it
   std::vector<double> slack;            ///< scratch: free-flight guarantee per particle [m]
   std::size_t contacts = 0;             ///< touching pairs + wall contacts at the last substep
   double t = 0.0;                       ///< current time [s]

@@ -53,7 +53,7 @@ std::size_t pair_loop(const Law& law, const Roll& roll, const Particles& p, DemS
   PairList& pl = st.pairs;
   std::size_t touching = 0;
   for (const std::uint32_t i : st.members) {
-    const std::uint32_t kb = pl.offset[i], ke = pl.offset[i + 1];
+    const std::uint32_t kb = pl.offset[i], ke = pl.row_end(i);
     if (kb == ke) continue;
     const Vec3 xi = p.x[i], vi = p.v[i], wi = p.omega[i];
     const double ri = p.radius[i], mi = p.mass[i];

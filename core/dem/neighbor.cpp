@@ -53,8 +53,8 @@ int CellGrid::cell_index(const Vec3& x) const {
 }
 
 const ContactHistory* PairList::find(std::uint32_t i, std::uint32_t j) const {
-  if (i + 1 >= offset.size()) return nullptr;
-  for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k)
+  if (i >= used.size()) return nullptr;
+  for (std::uint32_t k = offset[i]; k < row_end(i); ++k)
     if (partner[k] == j) return &history[k];
   return nullptr;
 }
@@ -98,20 +98,26 @@ void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> member
       h.force = -h.force;
       new_history.push_back(h);
     });
+    // Sorted by partner (insertion sort: rows hold a dozen pairs).
+    for (std::size_t a = new_offset[i] + 1; a < new_partner.size(); ++a)
+      for (std::size_t b = a; b > new_offset[i] && new_partner[b - 1] > new_partner[b]; --b) {
+        std::swap(new_partner[b - 1], new_partner[b]);
+        std::swap(new_history[b - 1], new_history[b]);
+      }
   }
   for (; row <= n; ++row) new_offset[row] = static_cast<std::uint32_t>(new_partner.size());
   if (lost && !asleep.empty()) {
     // A pair that held a sleeper (non-zero reference force) and is no longer listed: its other
     // stone left the set (deactivated). The sleeper has lost a support.
-    const auto listed = [&](std::uint32_t a, std::uint32_t b) {
+    const auto is_listed = [&](std::uint32_t a, std::uint32_t b) {
       for (std::uint32_t k = new_offset[a]; k < new_offset[a + 1]; ++k)
         if (new_partner[k] == b) return true;
       return false;
     };
-    for (std::uint32_t a = 0; a + 1 < offset.size() && a < n; ++a)
-      for (std::uint32_t k = offset[a]; k < offset[a + 1]; ++k) {
+    for (std::uint32_t a = 0; a < used.size() && a < n; ++a)
+      for (std::uint32_t k = offset[a]; k < row_end(a); ++k) {
         const std::uint32_t b = partner[k];
-        if (history[k].force.squaredNorm() == 0.0 || listed(a, b) || listed(b, a)) continue;
+        if (history[k].force.squaredNorm() == 0.0 || is_listed(a, b) || is_listed(b, a)) continue;
         if (asleep[a]) lost->push_back(a);
         if (asleep[b]) lost->push_back(b);
       }
@@ -119,10 +125,117 @@ void PairList::rebuild(const Particles& p, std::span<const std::uint32_t> member
   offset.swap(new_offset);
   partner.swap(new_partner);
   history.swap(new_history);
+  used.resize(n);
+  for (std::size_t i = 0; i < n; ++i) used[i] = offset[i + 1] - offset[i];
+  listed = partner.size();
+  near_offset.clear();
+  near.clear();
   x_build.resize(n);
   for (auto i : members) x_build[i] = p.x[i];
   built_for.assign(members.begin(), members.end());
   ++builds;
+}
+
+void PairList::grow(std::size_t n) {
+  if (offset.size() < n + 1) offset.resize(n + 1, offset.empty() ? 0 : offset.back());
+  if (used.size() < n) used.resize(n, 0);
+  if (!near_offset.empty() && near_offset.size() < n + 1)
+    near_offset.resize(n + 1, near_offset.back());
+}
+
+void PairList::pack() {
+  const std::size_t n = used.size();
+  std::vector<std::uint32_t> new_offset(n + 1, 0);
+  std::vector<std::uint32_t> new_partner;
+  std::vector<ContactHistory> new_history;
+  new_partner.reserve(listed);
+  new_history.reserve(listed);
+  for (std::size_t i = 0; i < n; ++i) {
+    new_offset[i] = static_cast<std::uint32_t>(new_partner.size());
+    new_partner.insert(new_partner.end(), partner.begin() + offset[i],
+                       partner.begin() + row_end(static_cast<std::uint32_t>(i)));
+    new_history.insert(new_history.end(), history.begin() + offset[i],
+                       history.begin() + row_end(static_cast<std::uint32_t>(i)));
+  }
+  new_offset[n] = static_cast<std::uint32_t>(new_partner.size());
+  if (offset.size() > n + 1) new_offset.resize(offset.size(), new_offset[n]);
+  offset.swap(new_offset);
+  partner.swap(new_partner);
+  history.swap(new_history);
+  near_offset.clear();
+  near.clear();
+}
+
+void PairList::reown(std::span<const std::uint32_t> changed, std::span<const std::uint8_t> asleep) {
+  const std::size_t n = used.size();
+  if (listed == 0 || asleep.empty()) return;
+  if (near_offset.empty()) {
+    // Re-lay the rows with room for every pair of the stone (its count in either row), and
+    // list each stone's partners.
+    std::vector<std::uint32_t> deg(n, 0);
+    for (std::uint32_t a = 0; a < n; ++a)
+      for (std::uint32_t k = offset[a]; k < row_end(a); ++k) {
+        ++deg[a];
+        ++deg[partner[k]];
+      }
+    near_offset.assign(n + 1, 0);
+    for (std::size_t a = 0; a < n; ++a) near_offset[a + 1] = near_offset[a] + deg[a];
+    near.resize(near_offset[n]);
+    std::vector<std::uint32_t> fill(near_offset.begin(), near_offset.end() - 1);
+    std::vector<std::uint32_t> new_partner(near_offset[n]);
+    std::vector<ContactHistory> new_history(near_offset[n]);
+    for (std::uint32_t a = 0; a < n; ++a) {
+      const std::uint32_t at = near_offset[a];
+      for (std::uint32_t k = offset[a], c = 0; k < row_end(a); ++k, ++c) {
+        new_partner[at + c] = partner[k];
+        new_history[at + c] = history[k];
+        near[fill[a]++] = partner[k];
+        near[fill[partner[k]]++] = a;
+      }
+    }
+    for (std::size_t a = 0; a < n; ++a) offset[a] = near_offset[a];
+    for (std::size_t a = n; a < offset.size(); ++a) offset[a] = near_offset[n];
+    partner.swap(new_partner);
+    history.swap(new_history);
+  }
+  const auto slot = [&](std::uint32_t a, std::uint32_t b) -> std::uint32_t {
+    for (std::uint32_t k = offset[a]; k < row_end(a); ++k)
+      if (partner[k] == b) return k;
+    return UINT32_MAX;
+  };
+  for (const std::uint32_t i : changed) {
+    if (i >= n) continue;
+    for (std::uint32_t q = near_offset[i]; q < near_offset[i + 1]; ++q) {
+      const std::uint32_t j = near[q];
+      const bool si = asleep[i] != 0, sj = asleep[j] != 0;
+      // The owner rebuild() gives the pair: the lower index, or the awake one of a mixed pair.
+      const std::uint32_t owner = si == sj ? std::min(i, j) : (si ? j : i);
+      const std::uint32_t other = owner == i ? j : i;
+      if (slot(owner, other) != UINT32_MAX) continue;  // already there
+      const std::uint32_t from = slot(other, owner);
+      if (from == UINT32_MAX)
+        throw NumericalError("pair_list", "dem::PairList::reown", "listed pair not found");
+      ContactHistory h = history[from];
+      h.shear = -h.shear;  // stored from the owner's side (see rebuild)
+      h.rolling = -h.rolling;
+      h.force = -h.force;
+      const std::uint32_t end_o = row_end(other);
+      std::copy(partner.begin() + from + 1, partner.begin() + end_o, partner.begin() + from);
+      std::copy(history.begin() + from + 1, history.begin() + end_o, history.begin() + from);
+      --used[other];
+      std::uint32_t at = row_end(owner);
+      if (at >= offset[owner + 1])
+        throw NumericalError("pair_list", "dem::PairList::reown", "row full");
+      for (; at > offset[owner] && partner[at - 1] > other; --at) {
+        partner[at] = partner[at - 1];
+        history[at] = history[at - 1];
+      }
+      partner[at] = other;
+      history[at] = h;
+      ++used[owner];
+      ++moved;
+    }
+  }
 }
 
 bool PairList::needs_rebuild(const Particles& p, std::span<const std::uint32_t> members) const {
@@ -157,6 +270,12 @@ void restore(ArchiveReader& ar, CellGrid& g) {
 }
 
 void save(ArchiveWriter& ar, const PairList& l) {
+  if (!l.near_offset.empty()) {  // rows with room (reown): saved packed, as a rebuild leaves them
+    PairList packed = l;
+    packed.pack();
+    save(ar, packed);
+    return;
+  }
   ar.begin("dem::PairList", 1);
   ar.put(l.offset);
   ar.put(l.partner);
@@ -178,6 +297,13 @@ void restore(ArchiveReader& ar, PairList& l) {
   l.builds = static_cast<std::size_t>(ar.get<std::uint64_t>());
   if (l.history.size() != l.partner.size())
     throw CheckpointError("checkpoint corrupt: pair list and histories of different lengths");
+  if (!l.offset.empty() && l.offset.back() != l.partner.size())
+    throw CheckpointError("checkpoint corrupt: pair list offsets do not match its length");
+  l.used.resize(l.offset.empty() ? 0 : l.offset.size() - 1);
+  for (std::size_t i = 0; i < l.used.size(); ++i) l.used[i] = l.offset[i + 1] - l.offset[i];
+  l.listed = l.partner.size();
+  l.near_offset.clear();
+  l.near.clear();
 }
 
 }  // namespace riprap::dem

@@ -39,17 +39,31 @@ struct CellGrid {
   }
 };
 
-/// Verlet half list with per-pair contact history.
+/// Verlet half list with per-pair contact history. Rows are sorted by partner index, so the
+/// order in which a stone's contact forces are summed depends on the listed pairs and their
+/// owners only (not on the cells the last build saw): reown() and a rebuild at the same
+/// positions give the same rows.
 struct PairList {
-  std::vector<std::uint32_t> offset;  ///< size n + 1; row i = [offset[i], offset[i+1])
+  /// Size n + 1: row i starts at offset[i]; its storage ends at offset[i + 1]. After a rebuild
+  /// (or restore) the rows are packed; reown() first re-lays them with room for every pair of
+  /// the stone, so a pair can move to either of its stones' rows in place.
+  std::vector<std::uint32_t> offset;
+  std::vector<std::uint32_t> used;  ///< size n: row i = [offset[i], offset[i] + used[i])
   std::vector<std::uint32_t> partner;
   std::vector<ContactHistory> history;
   std::vector<Vec3> x_build;             ///< positions at the last build (all n)
   std::vector<std::uint32_t> built_for;  ///< the members of the last build
   double skin = 0.0;
   std::size_t builds = 0;
+  std::size_t listed = 0;  ///< pairs listed
+  std::size_t moved = 0;   ///< pairs whose owner reown() changed (statistics)
+  /// Every listed partner of each stone (either row), for reown(); empty until it is needed.
+  std::vector<std::uint32_t> near_offset, near;
 
-  std::size_t pairs() const { return partner.size(); }
+  std::size_t pairs() const { return listed; }
+  std::uint32_t row_end(std::uint32_t i) const { return offset[i] + used[i]; }
+  /// Grows the rows to n stones (new ones empty).
+  void grow(std::size_t n);
   /// Rebuilds over `members` (ascending particle indices), keeping the history of pairs that
   /// were already listed. A pair is listed once, under its lower index; with `asleep` (one flag
   /// per particle, or empty) a pair of one sleeping and one awake stone is listed under the
@@ -61,6 +75,13 @@ struct PairList {
   void rebuild(const Particles& p, std::span<const std::uint32_t> members, double r_max,
                CellGrid& grid, std::span<const std::uint8_t> asleep = {},
                std::vector<std::uint32_t>* lost = nullptr);
+  /// After the sleep flags of the stones in `changed` flipped: moves each listed pair of theirs
+  /// to the row of the owner rebuild() would give it with the new flags (flipping its history
+  /// as rebuild() does), keeping the rows sorted. Same rows as a rebuild at the positions of
+  /// the last build; the pairs, x_build and the rebuild decision are untouched.
+  void reown(std::span<const std::uint32_t> changed, std::span<const std::uint8_t> asleep);
+  /// Packs the rows (no room between them), as rebuild() leaves them.
+  void pack();
   /// True if a member moved more than skin/2 since the last build.
   bool needs_rebuild(const Particles& p, std::span<const std::uint32_t> members) const;
   /// History of pair (i, j) if listed, else nullptr.

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/archive.hpp"
+#include "common/rng.hpp"
 #include "dem/advance.hpp"
 
 namespace riprap::dem {
@@ -94,6 +96,75 @@ TEST(PairHistory, OwnerSwapMidContactKeepsTheForces) {
               shear_seen);
   EXPECT_GT(shear_seen, 1e-9);  // the tangential spring was loaded
   EXPECT_LE(worst, 1e-12);
+}
+
+/// Sleep/wake transitions move the affected pairs to their new owner in place
+/// (PairList::reown) instead of rebuilding the list. The reference is the rebuild itself, at the
+/// same positions: every row (partners, in order, and histories, bit for bit) must be the same,
+/// over several rounds of random flips (rows with room after the first), and a checkpoint
+/// round trip (packed rows) must give the same rows again.
+TEST(PairHistory, InPlaceOwnerChangeGivesTheRowsOfARebuild) {
+  Particles p;
+  Rng rng(11, "reown");
+  for (int i = 0; i < 300; ++i)
+    p.add_sphere(i, 0, Vec3(rng.uniform(0, 2), rng.uniform(0, 2), rng.uniform(0, 1)),
+                 rng.uniform() < 0.5 ? 0.1 : 0.3, 2650);
+  std::vector<std::uint32_t> all(p.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<std::uint8_t> asleep(p.size(), 0);
+  for (auto& a : asleep) a = rng.uniform() < 0.4;
+  PairList in_place;
+  CellGrid grid;
+  in_place.skin = 0.01;
+  in_place.rebuild(p, all, 0.15, grid, asleep);
+  ASSERT_GT(in_place.pairs(), 300u);
+  // Distinct, orientation-carrying histories (as seen from the owner).
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = in_place.offset[i]; k < in_place.row_end(i); ++k) {
+      const double a = i, b = in_place.partner[k];
+      in_place.history[k] = {Vec3(a, b, 1), Vec3(b, 2 * a, 3), Vec3(a + 0.5, -b, a * b)};
+    }
+  const auto same_rows = [&](const PairList& x, const PairList& y) {
+    std::size_t rows_checked = 0;
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      EXPECT_EQ(x.used[i], y.used[i]) << "row " << i;
+      if (x.used[i] != y.used[i]) return;
+      for (std::uint32_t c = 0; c < x.used[i]; ++c) {
+        const std::uint32_t kx = x.offset[i] + c, ky = y.offset[i] + c;
+        EXPECT_EQ(x.partner[kx], y.partner[ky]) << "row " << i;
+        for (int d = 0; d < 3; ++d) {
+          EXPECT_EQ(x.history[kx].shear[d], y.history[ky].shear[d]) << "row " << i;
+          EXPECT_EQ(x.history[kx].rolling[d], y.history[ky].rolling[d]) << "row " << i;
+          EXPECT_EQ(x.history[kx].force[d], y.history[ky].force[d]) << "row " << i;
+        }
+      }
+      rows_checked += x.used[i] > 0;
+    }
+    EXPECT_GT(rows_checked, 100u);
+  };
+  std::size_t moved = 0;
+  for (int round = 0; round < 5; ++round) {
+    PairList rebuilt = in_place;
+    std::vector<std::uint32_t> changed;
+    for (std::uint32_t i = 0; i < p.size(); ++i)
+      if (rng.uniform() < 0.1) {
+        asleep[i] = !asleep[i];
+        changed.push_back(i);
+      }
+    CellGrid g2;
+    rebuilt.rebuild(p, all, 0.15, g2, asleep);
+    in_place.reown(changed, asleep);
+    EXPECT_EQ(in_place.pairs(), rebuilt.pairs());
+    same_rows(in_place, rebuilt);
+    moved = in_place.moved;
+  }
+  EXPECT_GT(moved, 100u) << "the flips moved pairs";
+  ArchiveWriter w;
+  save(w, in_place);
+  ArchiveReader r(w.bytes());
+  PairList restored;
+  restore(r, restored);
+  same_rows(restored, in_place);
 }
 
 }  // namespace
