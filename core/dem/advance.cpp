@@ -39,6 +39,7 @@ void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& t
   for (const std::uint32_t i : to_sleep) {
     st.sleeping[i] = 1;
     st.still_time[i] = 0.0;
+    st.window_speed[i] = 0.0;
     p.v[i].setZero();
     p.omega[i].setZero();
     const ParticleLoad& l = st.load[i];
@@ -52,6 +53,7 @@ void apply_transitions(DemState& st, Particles& p, std::vector<std::uint32_t>& t
     st.sleeping[j] = 0;
     st.wake_flag[j] = 0;
     st.still_time[j] = 0.0;
+    st.window_speed[j] = 0.0;
     st.contact_mode[j] = 1;
     st.members.insert(std::lower_bound(st.members.begin(), st.members.end(), j), j);
   }
@@ -77,6 +79,7 @@ void crush(DemState& st, Particles& p, double t, AdvanceStats& s) {
     st.crushed[i] = 1;
     st.sleeping[i] = 1;  // frozen: never integrated, never in free flight
     st.still_time[i] = 0.0;
+    st.window_speed[i] = 0.0;
     st.contact_mode[i] = 0;
     p.v[i].setZero();
     p.omega[i].setZero();
@@ -101,6 +104,7 @@ void wake_on_load_change(const DemModel& m, DemState& st, const Particles& p, Ad
     if ((now - st.sleep_load[i]).squaredNorm() > tol * tol) {
       st.sleeping[i] = 0;
       st.still_time[i] = 0.0;
+      st.window_speed[i] = 0.0;
       woken.push_back(i);
       ++s.wakes;
     }

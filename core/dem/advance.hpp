@@ -34,8 +34,11 @@
 //  6. Sleeping (DemModel::sleep.enabled; SleepSpec). A contact-mode stone *rests* after a
 //     substep when it touches something, its centre and rim speeds are below its rest speed v_r
 //     and the net force on it (contacts + load) is below force_fraction x |F_explicit|. Resting
-//     without a break for T_r = 2 (m + m_a) v_r / (force_fraction |F_explicit|) (twice the time in
-//     which the tolerated net force would take it from rest past v_r), it falls asleep: v = w = 0,
+//     without a break for T_w = 2 (m + m_a) v_w / (force_fraction |F_explicit|), v_w the largest
+//     centre or rim speed seen in the window (at least min_window x v_r; T_r is T_w at v_w = v_r):
+//     a speed that stays within v_w over T_w bounds the mean acceleration by force_fraction
+//     |F_explicit| / (m + m_a), the same bound as T_r at v_r, so a stone found still sooner
+//     (speeds far below v_r) sleeps sooner with the same guarantee; it falls asleep: v = w = 0,
 //     it is no longer integrated and takes no contact steps, its wall and pair histories are
 //     kept frozen, and it stays in the pair list as a fixed obstacle (no reaction is applied to
 //     it). It wakes (a) when a stone touching it moves faster than its v_r at the contact rim

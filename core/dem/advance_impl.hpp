@@ -24,22 +24,30 @@ void wake_on_load_change(const DemModel& m, DemState& st, const Particles& p, Ad
 
 /// Rest criterion of stone i after a substep of length h: touching something, centre and rim
 /// slower than its rest speed v_r, net force below force_fraction x |F_explicit|. Returns true
-/// once it has held for 2 (m + m_a) v_r / (force_fraction |F_explicit|): twice the time in
-/// which a net force at the tolerance would take the stone from rest past v_r, so a stone that
-/// is in fact accelerating fails the speed test before it could fall asleep.
+/// once it has held for T_w = 2 (m + m_a) v_w / (force_fraction |F_explicit|), v_w the largest
+/// centre or rim speed over the window (at least SleepSpec::min_window x v_r). A stone whose
+/// speed stays within v_w over T_w has changed its velocity by at most 2 v_w, so its mean
+/// acceleration is at most force_fraction |F_explicit| / (m + m_a): a stone that is in fact
+/// accelerating by more fails the speed test (or raises v_w and with it T_w) before it could
+/// fall asleep. At v_w = v_r this is the window of session 2 (twice the time in which the
+/// tolerated net force takes a stone from rest past v_r).
 inline bool rests(const DemModel& m, DemState& st, const Particles& p, std::uint32_t i, double h) {
   const ParticleLoad& l = st.load[i];
   const double vr = m.sleep.rest_speed[i];
   const double f = m.sleep.force_fraction * l.force.norm();
   const Vec3 net = st.force[i] + l.force + l.drag_coeff * (l.fluid_velocity - p.v[i]);
   const double r = p.radius[i];
-  if (!st.touching[i] || p.v[i].squaredNorm() >= vr * vr ||
-      r * r * p.omega[i].squaredNorm() >= vr * vr || net.squaredNorm() >= f * f) {
+  const double v2 = std::max(p.v[i].squaredNorm(), r * r * p.omega[i].squaredNorm());
+  if (!st.touching[i] || v2 >= vr * vr || net.squaredNorm() >= f * f) {
     st.still_time[i] = 0.0;
+    st.window_speed[i] = 0.0;
     return false;
   }
   st.still_time[i] += h;
-  return st.still_time[i] * f >= 2.0 * (p.mass[i] + l.added_mass) * vr;
+  // The window scales with the largest speed seen in it (at least min_window x v_r).
+  st.window_speed[i] = std::max(st.window_speed[i], std::sqrt(v2));
+  const double vw = std::max(st.window_speed[i], m.sleep.min_window * vr);
+  return st.still_time[i] * f >= 2.0 * (p.mass[i] + l.added_mass) * vw;
 }
 
 /// Velocity half-kick with the drag integrated exactly over the half step (exponential
@@ -250,6 +258,7 @@ bool free_flight(const DemModel& m, DemState& st, Particles& p, std::size_t i, d
   st.wall_history[i].fill(ContactHistory{});
   st.wall_touch[i] = 0;
   st.still_time[i] = 0.0;
+  st.window_speed[i] = 0.0;
   const ParticleLoad& l0 = st.load[i];
   double nd = 1.0;
   if (l0.drag_coeff > 0.0) {

@@ -87,6 +87,9 @@ DemModel make_dem_model(const DemSpec& spec, const Particles& p) {
         throw InputError("/contact/sleep", "rest speed " + std::to_string(v), ">= 0 m/s");
     check_positive(m.sleep.force_fraction, "dem::SleepSpec::force_fraction", "> 0");
     check_positive(m.sleep.load_fraction, "dem::SleepSpec::load_fraction", "> 0");
+    if (!(m.sleep.min_window > 0.0 && m.sleep.min_window <= 1.0))
+      throw InputError("dem::SleepSpec::min_window", std::to_string(m.sleep.min_window),
+                       "in (0, 1]");
   }
   m.overlap_limit = spec.overlap_limit;
   check_positive(spec.overlap_limit, "dem::DemSpec::overlap_limit", "> 0");
@@ -169,6 +172,7 @@ void DemState::resize(const Particles& p) {
   support_height.resize(n, std::numeric_limits<double>::quiet_NaN());
   sleeping.resize(n, 0);
   still_time.resize(n, 0.0);
+  window_speed.resize(n, 0.0);
   sleep_load.resize(n, Vec3::Zero());
   crushed.resize(n, 0);
   load_abs.resize(n, 0.0);
@@ -198,6 +202,7 @@ void restore(ArchiveReader& ar, ParticleLoad& l) {
   ar.get(l.torque);
 }
 
+// Layout 6 (session 7): + window_speed.
 // Layout 5 (session 6): + landing_velocity.
 // Layout 4 (session 5): + crushed.
 // Layout 3 (session 4): + support_height (the deposit height reference).
@@ -221,7 +226,7 @@ void restore(ArchiveReader& ar, LoadRef& r) {
 }
 
 void save(ArchiveWriter& ar, const DemState& s) {
-  ar.begin("dem::DemState", 5);
+  ar.begin("dem::DemState", 6);
   save(ar, s.pairs);
   save(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -249,10 +254,11 @@ void save(ArchiveWriter& ar, const DemState& s) {
   ar.put(s.support_height);
   ar.put(s.crushed);
   ar.put(s.landing_velocity);
+  ar.put(s.window_speed);
 }
 
 void restore(ArchiveReader& ar, DemState& s) {
-  ar.begin("dem::DemState", 5);
+  ar.begin("dem::DemState", 6);
   restore(ar, s.pairs);
   restore(ar, s.grid);
   ar.begin("dem::WallHistory", kContactHistoryLayout);
@@ -280,6 +286,7 @@ void restore(ArchiveReader& ar, DemState& s) {
   ar.get(s.support_height);
   ar.get(s.crushed);
   ar.get(s.landing_velocity);
+  ar.get(s.window_speed);
 }
 
 }  // namespace riprap::dem

@@ -66,6 +66,13 @@ struct SleepSpec {
   /// A sleeper wakes when its load at zero velocity (F_explicit + beta u_f) has changed by more
   /// than load_fraction x |F_explicit| since it fell asleep (checked once per advance call).
   double load_fraction = 0.05;
+  /// Rest window floor: the window over which the rest tests must hold is
+  /// 2 (m + m_a) v_w / (force_fraction |F_explicit|), v_w the largest centre or rim speed seen
+  /// in it but at least min_window x v_r (dem/advance.hpp, "Sleeping"). 1 (default) keeps the
+  /// full window T_r of v_w = v_r; below 1 still stones sleep sooner with the same bound on
+  /// their mean acceleration, but on barge-300t (0.1) the extra sleep/wake transitions (each a
+  /// pair-list rebuild) cost more than the steps saved (docs/dem.md, "Benchmark").
+  double min_window = 1.0;
 };
 
 /// Everything the DEM needs from a scene.
@@ -196,6 +203,7 @@ struct DemState {
   // Sleeping (only with DemModel::sleep.enabled):
   std::vector<std::uint8_t> sleeping;  ///< 1: at rest, frozen (v = w = 0), an obstacle for others
   std::vector<double> still_time;      ///< how long the rest criterion has held [s]
+  std::vector<double> window_speed;    ///< largest centre or rim speed over that time [m/s]
   std::vector<Vec3> sleep_load;        ///< load at zero velocity when it fell asleep [N]
   /// 1: crushed between two bodies (docs/dem.md, "Crushed stones"): frozen where it broke
   /// (also sleeping = 1), landed there, out of every contact and step for the rest of the run.

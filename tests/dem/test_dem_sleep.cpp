@@ -92,5 +92,56 @@ TEST(Sleep, LoadChangeWakesASleeper) {
   EXPECT_GT(a.p.x[0].x(), 0.15);
 }
 
+/// One stone on a bed inclined by slope_deg, friction 0.5 (friction angle atan 0.5 = 26.57 deg),
+/// rolling held by a strong EPSD resistance so that it can only slide; dry. Returns whether it
+/// was asleep at the end and how far it moved along the slope in `seconds`.
+struct SlopeRun {
+  bool asleep = false;
+  double moved = 0.0;
+  std::size_t sleeps = 0;
+};
+SlopeRun run_on_slope(double slope_deg, double seconds, double min_window) {
+  Particles p;
+  const BedPlane bed = sloped_bed(slope_deg);
+  p.add_sphere(0, 0, bed.point + 0.5 * kD * bed.normal, kD, 2650);
+  DemSpec s;
+  s.stone_stone = {0.3, 0.5, false, false, RollingEpsd{2.0, 0.5}};
+  s.stone_bed = s.stone_stone;
+  s.bed = bed;
+  s.sleep.enabled = true;
+  s.sleep.rest_speed.assign(1, 0.01 * std::sqrt(kG * kD));
+  s.sleep.min_window = min_window;
+  const DemModel m = make_dem_model(s, p);
+  DemState st;
+  const Vec3 x0 = p.x[0];
+  SlopeRun out;
+  for (int k = 0; k < static_cast<int>(seconds / 0.05); ++k) {
+    const AdvanceStats a = advance(m, st, p, 0.05, gravity_loads(p, Vec3(0, 0, -kG)));
+    out.sleeps += a.sleeps;
+    out.asleep = a.sleeping == 1;
+  }
+  out.moved = (p.x[0] - x0).norm();
+  return out;
+}
+
+TEST(Sleep, NeverAsleepOnASlopeSteeperThanTheFrictionAngle) {
+  // 28 deg: the net force g (sin - 0.5 cos) = 0.028 g is below the 5 % force tolerance, so only
+  // the rest window can tell that the stone accelerates: it slides at 0.028 g from rest, and a
+  // window 2 (m) v_w / (0.05 m g) over which its speed stays below v_w bounds the mean
+  // acceleration by 0.025 g. Over 2 s it slides 0.5 x 0.028 g x 4 = 0.55 m (less the start).
+  // Both with the full window (default) and with the speed-scaled one down to 0.1 T_r.
+  for (const double min_window : {1.0, 0.1}) {
+    const SlopeRun steep = run_on_slope(28.0, 2.0, min_window);
+    std::printf("28 deg, min_window %.1f: asleep %d, sleeps %zu, moved %.3f m\n", min_window,
+                steep.asleep, steep.sleeps, steep.moved);
+    EXPECT_EQ(steep.sleeps, 0u);
+    EXPECT_GT(steep.moved, 0.4);
+    // 24 deg, below the friction angle: it holds and falls asleep.
+    const SlopeRun holds = run_on_slope(24.0, 2.0, min_window);
+    EXPECT_TRUE(holds.asleep);
+    EXPECT_LT(holds.moved, 1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace riprap::dem::test

@@ -175,8 +175,8 @@ TEST(CheckpointState, OlderLayoutsAreRefusedByName) {
       sizeof(std::uint64_t) + std::string("coupling::Simulation").size() + sizeof(std::uint32_t);
   refused(old.bytes() + saved.substr(head),
           "expected coupling::Simulation v3, found coupling::OneWaySimulation v2");
-  refused(with_version(saved, "dem::DemState", 4),
-          "expected dem::DemState v5, found dem::DemState v4");
+  refused(with_version(saved, "dem::DemState", 5),
+          "expected dem::DemState v6, found dem::DemState v5");
 }
 
 TEST(CheckpointState, RestoreRefusesAnotherScene) {
