@@ -50,6 +50,11 @@ void Simulation::prepare_contacts(const ContactSetup& c) {
   // Sleeping uses the rest speed of SPEC.md (1 % of the settling velocity) per stone.
   dem::DemSpec spec = c.spec;
   spec.sleep.rest_speed = s_.rest_speed;
+  // The rest window scales with the speed seen in it, down to 0.1 T_r (docs/dem.md, "Sleeping"):
+  // a deposit far stiller than v_r sleeps sooner with the same bound on its mean acceleration.
+  // barge-300t: 17 % fewer contact particle-steps, 8 % less CPU time, every class mean within
+  // 0.6 % of the baseline (docs/dem.md, "Benchmark", session 8).
+  spec.sleep.min_window = 0.1;
   dem_model_ = dem::make_dem_model(spec, s_.particles);
   s_.dem.resize(s_.particles);
   s_.dem.t = 0.0;

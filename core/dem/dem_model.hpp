@@ -70,8 +70,8 @@ struct SleepSpec {
   /// 2 (m + m_a) v_w / (force_fraction |F_explicit|), v_w the largest centre or rim speed seen
   /// in it but at least min_window x v_r (dem/advance.hpp, "Sleeping"). 1 (default) keeps the
   /// full window T_r of v_w = v_r; below 1 still stones sleep sooner with the same bound on
-  /// their mean acceleration, but on barge-300t (0.1) the extra sleep/wake transitions (each a
-  /// pair-list rebuild) cost more than the steps saved (docs/dem.md, "Benchmark").
+  /// their mean acceleration. The contact run sets 0.1 (barge-300t: 17 % fewer contact steps,
+  /// 8 % less CPU once transitions stopped rebuilding the pair list; docs/dem.md, "Benchmark").
   double min_window = 1.0;
 };
 
